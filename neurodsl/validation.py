@@ -20,45 +20,54 @@ M = TypeVar("M", bound=BaseModel)
 
 
 def _allowed_keys(model: type[BaseModel], data: Any, loc: tuple) -> list[str]:
-    """Field names (and aliases) allowed at the parent of ``loc``, walking the model by the path."""
-    cur: Any = model
-    for part in loc[:-1]:
-        if isinstance(part, int):
-            continue
-        if isinstance(cur, type) and issubclass(cur, BaseModel):
-            f = cur.model_fields.get(part)
-            if f is None:
-                # maybe a dict value (name → model)
-                return []
-            cur = _inner_model(f.annotation)
-        else:
-            return []
-    if isinstance(cur, type) and issubclass(cur, BaseModel):
-        names = []
-        for n, f in cur.model_fields.items():
-            names.append(f.alias or n)
-        return names
-    return []
-
-
-def _inner_model(tp: Any) -> Any:
-    """The BaseModel class inside ``Optional[X]``, ``list[X]``, ``dict[str, X]`` annotations."""
+    """Field names allowed at the parent of ``loc``, walking the model's annotations by the path."""
     import typing
 
-    if isinstance(tp, type) and issubclass(tp, BaseModel):
-        return tp
-    for a in typing.get_args(tp) or ():
-        m = _inner_model(a)
-        if m is not None:
-            return m
-    return None
+    def models_in(tp: Any) -> list:
+        if isinstance(tp, type) and issubclass(tp, BaseModel):
+            return [tp]
+        out = []
+        for a in typing.get_args(tp) or ():
+            out += models_in(a)
+        return out
+
+    def containers(tp: Any) -> list:
+        """Element annotations of list[...] / dict[str, ...] inside tp."""
+        origin = typing.get_origin(tp)
+        args = typing.get_args(tp)
+        if origin in (list, tuple):
+            return [args[0]] if args else []
+        if origin is dict:
+            return [args[1]] if len(args) == 2 else []
+        out = []
+        for a in args:
+            out += containers(a)
+        return out
+
+    cur: list = [model]  # candidate annotations at this level
+    for part in loc[:-1]:
+        nxt: list = []
+        for tp in cur:
+            for m in models_in(tp):
+                if not isinstance(part, int) and part in m.model_fields:
+                    nxt.append(m.model_fields[part].annotation)
+            for el in containers(tp):
+                nxt.append(el)
+        cur = nxt
+        if not cur:
+            return []
+    names: list[str] = []
+    for tp in cur:
+        for m in models_in(tp):
+            names += [f.alias or n for n, f in m.model_fields.items()]
+    return names
 
 
-def _clean_loc(loc: tuple, data: Any) -> tuple:
-    """Drop pydantic's union-branch tags (``'function-after[...]'``, model names) from a loc."""
+def _clean_loc(loc: tuple, data: Any, keep_last: bool) -> tuple:
+    """Drop pydantic's union-branch tags (``'int'``, ``'function-after[...]'``) from a loc."""
     out: list = []
     cur = data
-    for part in loc:
+    for i, part in enumerate(loc):
         if isinstance(part, int):
             if isinstance(cur, list) and 0 <= part < len(cur):
                 out.append(part)
@@ -68,10 +77,8 @@ def _clean_loc(loc: tuple, data: Any) -> tuple:
             out.append(part)
             cur = cur[part]
             continue
-        # not a real key in the data: a union/tag label or a missing field name
-        if isinstance(cur, dict) and not any(ch in part for ch in "[]()") and part[:1].islower():
+        if keep_last and i == len(loc) - 1:
             out.append(part)  # a missing field: keep it so the message names it
-            cur = None
     return tuple(out)
 
 
@@ -79,8 +86,41 @@ def pydantic_diagnostics(err: ValidationError, doc: Document, model: type[BaseMo
                          prefix: tuple = ()) -> list[Diagnostic]:
     diags: list[Diagnostic] = []
     seen = set()
-    for e in err.errors(include_url=False):
-        loc = _clean_loc(tuple(e["loc"]), _get(doc.data, prefix))
+    errs = [(e, _clean_loc(tuple(e["loc"]), _get(doc.data, prefix), e["type"] in ("missing", "extra_forbidden")))
+            for e in err.errors(include_url=False)]
+    # a value that failed every branch of a union: keep the errors of the branch that matches its
+    # shape (a mapping -> the model's errors), drop "should be a valid number/string" noise
+    scalar_types = {"int_type", "float_type", "string_type", "int_parsing", "float_parsing",
+                    "bool_type", "literal_error", "int_from_float"}
+    locs = [loc for _, loc in errs]
+    kept = []
+    for e, loc in errs:
+        if e["type"] in scalar_types and any(o != loc and o[:len(loc)] == loc for o in locs):
+            continue
+        if e["type"] in ("dict_type", "model_type", "model_attributes_type") and sum(1 for o in locs if o[:len(loc)] == loc) > 1:
+            continue
+        kept.append((e, loc))
+    # several type errors at one place (every branch of a union failed): say it once
+    by_loc: dict = {}
+    for e, loc in kept:
+        by_loc.setdefault(loc, []).append(e)
+    merged = []
+    for e, loc in kept:
+        group = by_loc[loc]
+        typeish = [g for g in group if g["type"] in scalar_types | {"dict_type", "model_type",
+                                                                      "model_attributes_type", "list_type"}]
+        if len(typeish) > 1:
+            if typeish[0] is e:
+                got = type(e.get("input")).__name__
+                got = {"str": "text", "dict": "a mapping", "list": "a list", "NoneType": "nothing"}.get(got, got)
+                e = dict(e, type="union_type", msg=f"expected a number, a quantity such as '20 pF' "
+                                                    f"or an expression, got {got}")
+                merged.append((e, loc))
+            elif e not in typeish:
+                merged.append((e, loc))
+            continue
+        merged.append((e, loc))
+    for e, loc in merged:
         path = prefix + loc
         typ = e["type"]
         if typ == "extra_forbidden":
