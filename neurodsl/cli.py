@@ -1,8 +1,15 @@
-"""The ``neurodsl`` command line.  Spec errors print as ``file:line:col: path: message`` and exit 2."""
+"""The ``neurodsl`` command line.  Spec errors print as ``file:line:col: path: message`` and exit 2.
+
+Exit codes: 0 success, 1 a check failed (e.g. ``validate`` found warnings with ``--strict``),
+2 invalid input (spec, options), 3 numeric failure (NaN, unstable physics).
+"""
 
 from __future__ import annotations
 
+import json
 import sys
+from pathlib import Path
+from typing import List, Optional
 
 import typer
 
@@ -12,16 +19,272 @@ app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_
                   help="neurodsl: declarative neural networks for neuromechanics.")
 
 
+def _echo_json(obj) -> None:
+    typer.echo(json.dumps(obj, indent=2, default=str))
+
+
+@app.command()
+def validate(specs: List[Path] = typer.Argument(..., help="network spec files"),
+             strict: bool = typer.Option(False, help="treat warnings as errors")) -> None:
+    """Check spec files; print every problem as file:line:col: path: message."""
+    from .graph import build_graph
+    from .spec.resolve import load_network
+
+    failed = False
+    all_diags = []
+    warned = False
+    for p in specs:
+        try:
+            net = load_network(p)
+            G = build_graph(net)
+            ws = list(net.warnings) + list(G.graph.get("warnings", []))
+            for w in ws:
+                typer.echo(w.format(), err=True)
+            warned |= bool(ws)
+            typer.echo(f"{p}: ok ({len(net.populations)} populations, {len(net.synapses)} synapses, "
+                       f"{len(net.variables)} variables)")
+        except SpecError as e:
+            all_diags += e.diagnostics
+            failed = True
+    if failed:
+        raise SpecError(all_diags)
+    if strict and warned:
+        raise typer.Exit(1)
+
+
+@app.command()
+def schema(kind: str = typer.Argument("network", help="network (more kinds come with the body and tuning)")) -> None:
+    """Print the JSON Schema of spec files (for editor completion and checking)."""
+    from .spec.schema import NetworkSpec
+
+    kinds = {"network": NetworkSpec}
+    try:
+        from .body.spec import BodySpec  # type: ignore
+
+        kinds["body"] = BodySpec
+    except Exception:
+        pass
+    if kind not in kinds:
+        from .errors import did_you_mean
+
+        raise SpecError(f"unknown schema kind '{kind}'" + did_you_mean(kind, kinds) + f" (kinds: {', '.join(kinds)})")
+    s = kinds[kind].model_json_schema()
+    s["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    s.setdefault("title", f"neurodsl {kind} spec")
+    _echo_json(s)
+
+
+@app.command()
+def graph(spec: Path, out: Path = typer.Option(..., "-o", "--out", help=".svg, .png, .pdf, .dot or .html")) -> None:
+    """Draw the connectivity: layered, excitatory arrows vs inhibitory round heads, instances boxed."""
+    from .draw import draw_graph
+    from .graph import build_graph
+    from .spec.resolve import load_network
+
+    net = load_network(spec)
+    G = build_graph(net)
+    draw_graph(G, out, title=net.name)
+    typer.echo(f"wrote {out}")
+
+
+@app.command()
+def info(spec: Path, as_json: bool = typer.Option(False, "--json", help="machine-readable output")) -> None:
+    """Counts per circuit instance: neurons, interneurons, synapses, free parameters."""
+    from .graph import counts
+    from .spec.resolve import load_network
+
+    net = load_network(spec)
+    c = counts(net)
+    data = {"network": net.name, "file": str(spec), "counts": c,
+            "models": sorted({p.model for p in net.populations.values()}),
+            "variables": {k: v for k, v in net.variable_values().items()},
+            "feedback_sensors": sorted({i.sensor for f in net.feedback.values() for i in f.inputs if i.kind == "sensor"})}
+    if as_json:
+        _echo_json(data)
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    t = Table(title=f"{net.name} ({spec})")
+    for col in ("circuit", "neurons", "interneurons", "synapses", "drive inputs", "feedback inputs"):
+        t.add_column(col)
+    for k, v in c.items():
+        t.add_row(k, str(v["neurons"]), str(v["interneurons"]), str(v["synapses"]), str(v["drive_inputs"]),
+                  str(v["feedback_inputs"]))
+    con = Console()
+    con.print(t)
+    con.print(f"free parameters (named variables): {c['total']['free_parameters']}; models: {', '.join(data['models'])}")
+
+
+def _parse_sets(sets: Optional[List[str]]) -> dict:
+    out = {}
+    for s in sets or []:
+        if "=" not in s:
+            raise SpecError(f"--set expects NAME=VALUE, got '{s}'")
+        k, v = s.split("=", 1)
+        try:
+            out[k.strip()] = float(v)
+        except ValueError:
+            raise SpecError(f"--set {k}: '{v}' is not a number") from None
+    return out
+
+
+@app.command()
+def simulate(spec: Path,
+             duration: float = typer.Option(None, help="simulated time in seconds (default: the spec's)"),
+             out: Path = typer.Option(..., "--out", "-o", help="run directory to write"),
+             dt: float = typer.Option(None, help="macro step in ms (default: the spec's)"),
+             method: str = typer.Option(None, help="rk4, exp_euler, exp_midpoint, euler or solve_ivp:LSODA|RK45|..."),
+             substeps: int = typer.Option(None, help="integrator steps per macro step"),
+             seed: int = typer.Option(None, help="random seed recorded with the run"),
+             set_: Optional[List[str]] = typer.Option(None, "--set", help="override a named variable: NAME=VALUE")) -> None:
+    """Simulate a network standalone; write traces.npz and run.json (spec, seed, versions)."""
+    from .simulate import simulate as run
+
+    variables = _parse_sets(set_)
+    try:
+        res = run(spec, duration=None if duration is None else duration * 1000.0, dt=dt, method=method,
+                  substeps=substeps, variables=variables or None, seed=seed)
+    except KeyError as e:
+        raise SpecError(str(e.args[0])) from None
+    res.save(out)
+    typer.echo(f"simulated {res.t[-1] / 1000:.3g} s of {res.meta['network']} in {res.meta['wall_time_s']:.3g} s "
+               f"({res.meta['method']}, dt {res.meta['dt_ms']} ms × {res.meta['substeps']}); wrote {out}")
+
+
+@app.command()
+def plot(run_dir: Path, window: float = typer.Option(None, help="plot only the last WINDOW seconds")) -> None:
+    """Draw the figures of a run directory (activity traces; more for closed-loop and tuning runs)."""
+    if not (run_dir / "traces.npz").exists():
+        raise SpecError(f"{run_dir}: not a run directory (no traces.npz)")
+    from .plotting import plot_run
+
+    for p in plot_run(run_dir, window_s=window):
+        typer.echo(f"wrote {p}")
+
+
+@app.command()
+def summary(run_dir: Path, as_json: bool = typer.Option(False, "--json"),
+            transient: float = typer.Option(2.0, help="seconds discarded at the start"),
+            reference: str = typer.Option(None, help="population whose bursts define the cycle")) -> None:
+    """Rhythm metrics: period, burst durations, duty cycle, phase lag between populations."""
+    from .analysis.rhythm import rhythm_summary
+    from .simulate import SimulationResult
+
+    res = SimulationResult.load(run_dir)
+    outs = res.outputs if res.outputs.ndim == 2 else res.outputs[0]
+    if reference and reference not in res.names:
+        from .errors import did_you_mean
+
+        raise SpecError(f"--reference: no population '{reference}'" + did_you_mean(reference, res.names))
+    s = rhythm_summary(res.t, outs, res.names, transient=transient * 1000.0, reference=reference)
+    s["run"] = {k: res.meta.get(k) for k in ("network", "duration_ms", "method", "dt_ms", "substeps", "seed")}
+    if as_json:
+        _echo_json(s)
+        return
+    typer.echo(f"{s['run']['network']}: period {s.get('period_ms') or float('nan'):.1f} ms (reference {s.get('reference')})")
+    for n, v in s["populations"].items():
+        if v["cycles"]:
+            typer.echo(f"  {n:>10}: burst {v['burst_duration_ms']:.1f} ms, duty {v['duty_cycle'] or 0:.2f}, "
+                       f"phase {v.get('phase_lag') if v.get('phase_lag') is None else round(v['phase_lag'], 3)}")
+        else:
+            typer.echo(f"  {n:>10}: no bursts")
+
+
+@app.command()
+def sweep(spec: Path, variable: str = typer.Option(..., help="named variable to sweep"),
+          values: str = typer.Option(..., help="comma list '1.2,1.4,1.6' or range 'start:stop:n'"),
+          duration: float = typer.Option(10.0, help="seconds per point"),
+          reference: str = typer.Option(None, help="population defining the cycle"),
+          out: Path = typer.Option(None, "--out", "-o", help="write sweep.json (and sweep.png) here"),
+          as_json: bool = typer.Option(False, "--json")) -> None:
+    """Run the network for several values of one variable (one batched call); report rhythm metrics."""
+    import numpy as np
+
+    from .analysis.rhythm import rhythm_summary
+    from .spec.resolve import load_network
+    from .simulate import simulate as run
+
+    net = load_network(spec)
+    if variable not in net.variables:
+        from .errors import did_you_mean
+
+        raise SpecError(f"--variable: no variable '{variable}'" + did_you_mean(variable, net.variables))
+    try:
+        if ":" in values:
+            a, b, n = values.split(":")
+            vals = list(np.linspace(float(a), float(b), int(n)))
+        else:
+            vals = [float(v) for v in values.split(",")]
+    except ValueError:
+        raise SpecError(f"--values: cannot read '{values}' (use '1.2,1.4' or '1.0:2.0:6')") from None
+    res = run(net, duration=duration * 1000.0, variables=[{variable: v} for v in vals])
+    rows = []
+    for b, v in enumerate(vals):
+        s = rhythm_summary(res.t, res.outputs[b], res.names, reference=reference)
+        ref = s.get("reference")
+        pops = s["populations"]
+        row = {variable: v, "period_ms": s.get("period_ms"), "reference": ref}
+        for n in res.names:
+            if pops[n]["cycles"] and n.split(".")[-1].startswith(("RG", "Mn", "PF")):
+                row[f"{n}.burst_ms"] = pops[n]["burst_duration_ms"]
+        rows.append(row)
+    if out:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "sweep.json").write_text(json.dumps({"spec": str(spec), "variable": variable, "rows": rows}, indent=2))
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        for key in [k for k in rows[0] if k.endswith(".burst_ms") and k.split(".")[-2].startswith("RG")]:
+            ax.plot(vals, [r.get(key) for r in rows], "o-", label=key.replace(".burst_ms", " burst"))
+        ax.plot(vals, [r["period_ms"] for r in rows], "ks-", label="period")
+        ax.set_xlabel(variable)
+        ax.set_ylabel("ms")
+        ax.legend(frameon=False, fontsize=8)
+        fig.tight_layout()
+        fig.savefig(out / "sweep.png", dpi=130)
+        plt.close(fig)
+    if as_json:
+        _echo_json(rows)
+    else:
+        for r in rows:
+            typer.echo("  ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in r.items()))
+
+
+@app.command()
+def models(as_json: bool = typer.Option(False, "--json")) -> None:
+    """List the built-in neuron models."""
+    from .spec.resolve import library_models
+
+    lib = library_models()
+    if as_json:
+        _echo_json(lib)
+    else:
+        for k, v in lib.items():
+            typer.echo(f"{k}: {v[:100]}")
+
+
 def _register_plugins() -> None:
     """Sub-commands that live beside their layer (the body's commands live in neurodsl.body.cli)."""
     try:
         from .body import cli as body_cli
-    except ImportError:  # pragma: no cover - body layer not installed
+    except ImportError:  # body layer not present
+        return
+    if getattr(app, "_body_registered", False):
         return
     body_cli.register(app)
+    app._body_registered = True
 
 
 def main(argv: list[str] | None = None) -> None:
+    import os
+    import warnings
+
+    os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering; see docs/body.md
+    warnings.filterwarnings("ignore", module="glfw")
     _register_plugins()
     try:
         app(args=argv, standalone_mode=False)
@@ -38,7 +301,9 @@ def main(argv: list[str] | None = None) -> None:
     except Exception as e:  # click usage errors
         import click
 
+        if isinstance(e, click.exceptions.Exit):
+            sys.exit(e.exit_code)
         if isinstance(e, click.ClickException):
             e.show()
-            sys.exit(e.exit_code)
+            sys.exit(2)
         raise

@@ -32,7 +32,7 @@ from .model import ModelIR
 
 __all__ = ["generate_module", "load_kernels", "cache_dir"]
 
-KERNEL_VERSION = "3"
+KERNEL_VERSION = "4"
 
 
 def cache_dir() -> Path:
@@ -225,6 +225,13 @@ def step_member(yb, t, h, nsub, method, b, net, ext, work):
             evaluate(t + h, ys, b, net, ext, out, G, k4, lin, u, fbv, dv)
             for i in range(S):
                 yb[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        elif method == 3:  # exponential midpoint (2nd order): linearise at the half step
+            evaluate(t, yb, b, net, ext, out, G, k1, lin, u, fbv, dv)
+            for i in range(S):
+                ys[i] = yb[i] + 0.5 * h * k1[i] * _phi(lin[i] * 0.5 * h)
+            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k2, lin, u, fbv, dv)
+            for i in range(S):
+                yb[i] += h * _phi(lin[i] * h) * (k2[i] + lin[i] * (ys[i] - yb[i]))
         else:  # forward Euler
             evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv)
             for i in range(S):

@@ -24,7 +24,7 @@ from .spec.resolve import ResolvedNetwork
 
 __all__ = ["CompiledNetwork", "compile_network", "METHODS"]
 
-METHODS = {"exp_euler": 0, "rk4": 1, "euler": 2}
+METHODS = {"exp_euler": 0, "rk4": 1, "euler": 2, "exp_midpoint": 3}
 
 
 @dataclass

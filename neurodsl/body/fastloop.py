@@ -1,0 +1,311 @@
+"""The fast closed loop on raw ``mujoco``: the hot path of every GA evaluation.
+
+:class:`CatCore` is bound to one compiled model: cached tendon / actuator / sensor addresses, the
+:class:`~neurodsl.body.muscles.MuscleModel`, and the compiled kernels that apply the muscles and fill
+the flat sensor vector.  The composer tasks (:mod:`neurodsl.body.tasks`) use the same core in
+``before_substep``, so the two loops compute the same trajectory.
+
+One physics step (both loops; dm_control's "legacy step" order)::
+
+    pre_step:  a ← activation(u);  F ← Brown(ten_length, ten_velocity, a);  ctrl ← −F
+    mj_step2   (forces, contacts, integration → t + dt)
+    mj_step1   (positions/velocities of the new state: tendon lengths, sensors)
+
+so after :meth:`FastCat.step` positions, velocities and lengths describe the current time, while
+``force``, ``activation`` and ``foot.load`` are those of the step just taken.
+
+Usage::
+
+    cat = FastCat()                  # flat ground, bodies/cat.yaml
+    idx = cat.sensor_index(["LH.hip.angle", "LH.foot.load"])
+    s = np.empty(cat.n_sensors)
+    cat.reset()
+    for k in range(1000):
+        cat.set_excitation(u)        # 24 motoneuron outputs in [0, 1]
+        cat.step()
+        cat.read_sensors(s)          # fills s in place
+        feedback = s[idx]
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from ..errors import NumericError
+from .muscles import HAVE_NUMBA, MuscleModel
+from .sensors import SensorLayout, Where, sensor_layout
+from .spec import BodySpec, load_body
+
+__all__ = ["CatCore", "FastCat", "fill_sensors"]
+
+_WARN_NAMES = [n for n in mujoco.mjtWarning.__members__ if n != "mjNWARNING"]
+
+
+def _fill_sensors_py(sd, off, nj, nm, nf, inv_L, force, act, out):
+    """Flat sensor vector from ``sensordata`` (builder order) and the muscle state, in place."""
+    k = 0
+    # joint angles, joint velocities, tendon lengths, tendon velocities: contiguous
+    for i in range(2 * nj + 2 * nm):
+        out[k] = sd[off + i]
+        k += 1
+    for i in range(nm):
+        out[k] = sd[off + 2 * nj + i] * inv_L[i]
+        k += 1
+    for i in range(nm):
+        out[k] = force[i]
+        k += 1
+    for i in range(nm):
+        out[k] = act[i]
+        k += 1
+    base = off + 2 * nj + 2 * nm
+    for i in range(nf):
+        out[k] = sd[base + i]
+        k += 1
+    base += nf
+    out[k] = sd[base]
+    out[k + 1] = sd[base + 1]
+    out[k + 2] = sd[base + 2]
+    w, x, y, z = sd[base + 3], sd[base + 4], sd[base + 5], sd[base + 6]
+    out[k + 3] = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    s = 2.0 * (w * y - z * x)
+    if s > 1.0:
+        s = 1.0
+    elif s < -1.0:
+        s = -1.0
+    out[k + 4] = math.asin(s)
+    out[k + 5] = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    out[k + 6] = sd[base + 7]
+
+
+if HAVE_NUMBA:
+    import numba
+
+    fill_sensors = numba.njit(cache=True, nogil=True)(_fill_sensors_py)
+else:  # pragma: no cover
+    fill_sensors = _fill_sensors_py
+
+
+def _contiguous(ids: list[int], what: str) -> int:
+    if list(ids) != list(range(ids[0], ids[0] + len(ids))):
+        raise ValueError(f"the cat's {what} are not contiguous in the compiled model")
+    return ids[0]
+
+
+class CatCore:
+    """Muscles, sensors and checks bound to one compiled model of the cat (``cat/`` names)."""
+
+    def __init__(self, spec: BodySpec, model: mujoco.MjModel, *, prefix: str = "cat/",
+                 release_time: float | None = None):
+        self.spec = spec
+        self.model = model
+        self.layout: SensorLayout = sensor_layout(spec)
+        from .builder import layout as body_layout
+        bl = body_layout(spec)
+        self.body_layout = bl
+        obj = mujoco.mjtObj
+        nid = lambda kind, name: mujoco.mj_name2id(model, kind, prefix + name)  # noqa: E731
+        self.tendon0 = _contiguous([nid(obj.mjOBJ_TENDON, t) for t in bl.mj_tendons], "tendons")
+        self.act0 = _contiguous([nid(obj.mjOBJ_ACTUATOR, t) for t in bl.mj_tendons], "actuators")
+        s0 = nid(obj.mjOBJ_SENSOR, bl.mj_joints[0] + "_pos")
+        self.sensor_adr = int(model.sensor_adr[s0])
+        self.nj, self.nm, self.nf = len(bl.mj_joints), len(bl.mj_tendons), len(bl.mj_feet)
+        self.n_sensors = self.layout.n
+        self._vx = self.sensor_adr + 2 * self.nj + 2 * self.nm + self.nf + 7
+        self.joint_qpos = np.array([model.jnt_qposadr[nid(obj.mjOBJ_JOINT, j)] for j in bl.mj_joints])
+        self.joint_dof = np.array([model.jnt_dofadr[nid(obj.mjOBJ_JOINT, j)] for j in bl.mj_joints])
+        self.muscles = MuscleModel(spec, model.opt.timestep)
+        self._inv_L = np.ascontiguousarray(self.muscles.P[1])
+        self.release_time = release_time
+        self._eq_hold = (mujoco.mj_name2id(model, obj.mjOBJ_EQUALITY, "pendulum_hold")
+                         if release_time is not None else -1)
+        self._released = True
+        self._data = None
+        self._views = None
+        self._warn_total = 0
+
+    # ------------------------------------------------------------------ binding
+    def _bind(self, data: mujoco.MjData):
+        t0, a0, nm = self.tendon0, self.act0, self.nm
+        self._views = (data.ten_length[t0:t0 + nm], data.ten_velocity[t0:t0 + nm],
+                       data.ctrl[a0:a0 + nm], data.sensordata)
+        self._data = data
+        self._warnings = data.warning.number
+
+    def reset(self, data: mujoco.MjData, activation: float = 0.0) -> None:
+        """After the state is set: muscle state, release event, forward kinematics."""
+        self._bind(data)
+        self.muscles.reset(activation)
+        self._released = self.release_time is None
+        if self._eq_hold >= 0:
+            data.eq_active[self._eq_hold] = 1
+        mujoco.mj_forward(self.model, data)
+        self._warn_total = int(self._warnings.sum())
+
+    # ------------------------------------------------------------------ per step
+    def pre_step(self, data: mujoco.MjData) -> None:
+        """Muscle forces from the current tendon state → actuator controls (call before mj_step2)."""
+        if data is not self._data:
+            self._bind(data)
+        tl, tv, ctrl, _ = self._views
+        self.muscles.step(tl, tv, ctrl)
+        if not self._released and data.time >= self.release_time - 1e-12:
+            data.eq_active[self._eq_hold] = 0
+            self._released = True
+
+    def read_sensors(self, data: mujoco.MjData, out: np.ndarray) -> np.ndarray:
+        if data is not self._data:
+            self._bind(data)
+        fill_sensors(data.sensordata, self.sensor_adr, self.nj, self.nm, self.nf, self._inv_L,
+                     self.muscles.force, self.muscles.act, out)
+        return out
+
+    def vx(self, data: mujoco.MjData) -> float:
+        return float(data.sensordata[self._vx])
+
+    def check(self, data: mujoco.MjData) -> None:
+        """Raise :class:`NumericError` on a new MuJoCo warning or a non-finite state."""
+        total = int(self._warnings.sum())
+        if total != self._warn_total:
+            self._warn_total = total
+            w = self._warnings
+            names = [_WARN_NAMES[i] for i in range(len(_WARN_NAMES)) if w[i]]
+            var = names[0] if names else "mujoco"
+            bad = ""
+            wi = data.warning[_WARN_NAMES.index(var)] if var in _WARN_NAMES else None
+            if wi is not None and var in ("mjWARN_BADQACC", "mjWARN_BADQVEL", "mjWARN_BADQPOS"):
+                bad = f" at dof {wi.lastinfo}"
+            raise NumericError(f"MuJoCo warning {var}{bad} at t = {data.time * 1e3:.1f} ms "
+                               f"(the simulation became unstable)", time_ms=data.time * 1e3,
+                               variable=var)
+        if not np.isfinite(self.muscles.force).all():
+            bad = [n for n, f in zip(self.muscles.names, self.muscles.force) if not math.isfinite(f)]
+            var = f"{bad[0]}.force" if bad else "force"
+            raise NumericError(f"non-finite {var} at t = {data.time * 1e3:.1f} ms",
+                               time_ms=data.time * 1e3, variable=var)
+
+
+class FastCat:
+    """The cat in a task, stepped with raw ``mujoco`` (no dm_control in the loop).
+
+    ``FastCat(body=None, task="flat", **task_params)``; ``body`` is a :class:`BodySpec`, a path or
+    ``None`` (``bodies/cat.yaml``); ``task`` one of :data:`neurodsl.body.tasks.TASKS`, with that
+    task's parameters (and ``drop``, ``posture``).
+    """
+
+    def __init__(self, body: BodySpec | str | None = None, task: str = "flat", *, check_every: int = 1,
+                 **task_params):
+        from .tasks import make_task
+
+        self.spec = body if isinstance(body, BodySpec) else load_body(body)
+        self.task = make_task(task, self.spec, **task_params)
+        root = self.task.root_entity.mjcf_model
+        self.model = mujoco.MjModel.from_xml_string(root.to_xml_string(), root.get_assets())
+        self.data = mujoco.MjData(self.model)
+        self.core = CatCore(self.spec, self.model, release_time=self.task.release_time)
+        self.muscles = self.core.muscles
+        self.layout = self.core.layout
+        self.check_every = max(1, int(check_every))
+        self._since_check = 0
+        self._step2, self._step1 = mujoco.mj_step2, mujoco.mj_step1
+        self.reset()
+
+    # ------------------------------------------------------------------ info
+    @property
+    def dt(self) -> float:
+        """Physics timestep, s."""
+        return float(self.model.opt.timestep)
+
+    @property
+    def time(self) -> float:
+        """Simulated time, s."""
+        return float(self.data.time)
+
+    @property
+    def mass(self) -> float:
+        """Total mass of the cat, kg."""
+        b = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, "cat/torso")
+        return float(self.model.body_subtreemass[b])
+
+    @property
+    def muscle_names(self) -> list[str]:
+        return list(self.muscles.names)
+
+    @property
+    def joint_names(self) -> list[str]:
+        return list(self.layout.joints)
+
+    @property
+    def sensor_names(self) -> list[str]:
+        return list(self.layout.names)
+
+    @property
+    def n_muscles(self) -> int:
+        return self.muscles.n
+
+    @property
+    def n_sensors(self) -> int:
+        return self.layout.n
+
+    def sensor_index(self, names, where: Where = None) -> np.ndarray:
+        """Indices of sensor names in the flat vector (cached; located did-you-mean errors)."""
+        return self.layout.resolve(names, where)
+
+    # ------------------------------------------------------------------ loop
+    def reset(self, seed: int | None = None, posture: dict[str, float] | None = None,
+              activation: float = 0.0, noise: float = 0.0) -> None:
+        """Back to the task's start.  ``posture``: joint name → angle (rad) overrides;
+        ``noise``: std (rad) of random joint-angle perturbations drawn with ``seed``."""
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        qpos, qvel = self.task.initial_state(m)
+        if posture:
+            for name, val in posture.items():
+                k = self.layout.joints.index(name) if name in self.layout.joints else -1
+                if k < 0:
+                    from ..errors import SpecError, did_you_mean
+                    raise SpecError(f"unknown joint '{name}'" + did_you_mean(name, self.layout.joints))
+                qpos[self.core.joint_qpos[k]] = float(val)
+        if noise:
+            rng = np.random.default_rng(seed)
+            qpos[self.core.joint_qpos] += rng.normal(0.0, noise, len(self.core.joint_qpos))
+        d.qpos[:] = qpos
+        d.qvel[:] = qvel
+        d.eq_active[:] = m.eq_active0
+        self.core.reset(d, activation)
+        self._since_check = 0
+
+    def set_excitation(self, u) -> None:
+        """Motoneuron outputs (24, flat muscle order) → muscle excitation (clipped to [0, 1])."""
+        self.muscles.u[:] = u
+
+    def step(self, n: int = 1) -> None:
+        """Advance ``n`` physics steps with the current excitation."""
+        m, d, pre, s2, s1 = self.model, self.data, self.core.pre_step, self._step2, self._step1
+        for _ in range(n):
+            pre(d)
+            s2(m, d)
+            s1(m, d)
+        self._since_check += n
+        if self._since_check >= self.check_every:
+            self._since_check = 0
+            self.core.check(d)
+
+    def read_sensors(self, out: np.ndarray | None = None) -> np.ndarray:
+        """Fill ``out`` (length :attr:`n_sensors`) with the flat sensor vector; returns it."""
+        if out is None:
+            out = np.empty(self.layout.n)
+        return self.core.read_sensors(self.data, out)
+
+    def run(self, excitation, n_steps: int, record: bool = False):
+        """Constant (24,) or per-step (n_steps, 24) excitation; optionally the sensor history."""
+        ex = np.asarray(excitation, dtype=float)
+        hist = np.empty((n_steps, self.layout.n)) if record else None
+        for k in range(n_steps):
+            self.set_excitation(ex if ex.ndim == 1 else ex[k])
+            self.step()
+            if record:
+                self.read_sensors(hist[k])
+        return hist

@@ -1,0 +1,208 @@
+r"""Vectorised Brown-type muscle model for all muscles of a body (24 for the cat).
+
+Equations (Brown, Scott & Loeb 1996 forms, as reconstructed for Habu et al. 2019 eqs (1)–(4) in
+``equations.md`` §4.5; feline-soleus constants by default, all in the body spec's ``muscle_model``)::
+
+    l  = L / L_opt                       normalised length (L: spatial-tendon path length, m)
+    v  = (dL/dt) / L_opt                 normalised velocity, L_opt/s (+ lengthening)
+
+    (1) F   = F_max · [ λ · a · F_L(l) · F_V(v, l) + F_P(l) ]          tension, N (≥ 0)
+    (2) F_L = exp( −| (l^β − 1) / ω |^ρ )                              F_L(1) = 1 is the peak
+    (3) F_V = (V_max − v) / (V_max + (c_v0 + c_v1·l̃)·v)                 v ≤ 0 (shortening), v ≥ V_max
+            = (b_v − (a_v0 + a_v1·l̃ + a_v2·l̃²)·v) / (b_v + v)           v > 0 (lengthening)
+        with l̃ = clip(l, 0.8, 1.2): outside that band Brown's velocity surfaces are fitted to no data
+        (and the shortening denominator could cross zero); F_V(0) = 1 on both branches, F_V ≥ 0.
+    (4) F_P = k_stiff · ln(1 + exp((l − l_eq) / k1))
+
+``(4)`` is Habu's adjustable passive element (Brown's PE1 with ``k_stiff`` in place of c1·k1 and
+``l_eq`` in place of L_r1): ``k_stiff`` sets its stiffness (slope k_stiff/k1 in F_max per unit of
+l above ``l_eq``), ``l_eq`` is its equilibrium length (in L_opt), ``k1`` the width of the knee.
+Well below ``l_eq`` F_P vanishes (< 1e-3·k_stiff more than 7·k1 below), above it
+F_P ≈ k_stiff·(l − l_eq)/k1.
+
+Activation ``a`` follows the excitation ``u`` (motoneuron output, clipped to [0, 1]) either
+instantaneously (``tau_act = tau_deact = 0``, as in Markin 2010 and Habu) or through first-order
+dynamics, integrated exactly over each physics step::
+
+    da/dt = (u − a) / τ,    τ = tau_act if u > a else tau_deact
+
+The force is applied through a ``motor`` actuator on the muscle's spatial tendon with
+``ctrl = −F`` (a negative tendon force pulls).  The hot path is one compiled kernel
+(:func:`muscle_step`) when numba is available, plain numpy otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .spec import BodySpec
+
+__all__ = ["MuscleModel", "force_length", "force_velocity", "passive_force", "muscle_step",
+           "HAVE_NUMBA"]
+
+try:  # numba is a declared dependency; keep a numpy fallback for exotic platforms
+    import numba
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover
+    numba = None
+    HAVE_NUMBA = False
+
+# constant vector layout: beta, omega, rho, V_max, c_v0, c_v1, b_v, a_v0, a_v1, a_v2, k1
+_C_NAMES = ("beta", "omega", "rho", "V_max", "c_v0", "c_v1", "b_v", "a_v0", "a_v1", "a_v2", "k1")
+# per-muscle parameter rows: F_max, 1/L_opt, k_stiff, l_eq, lambda
+_P_ROWS = 5
+
+
+# ----------------------------------------------------------------------------- reference (numpy)
+def force_length(l, beta=2.30, omega=1.26, rho=1.62):
+    """F_L(l) = exp(−|(l^β − 1)/ω|^ρ); l = L/L_opt (array-like)."""
+    l = np.maximum(np.asarray(l, dtype=float), 1e-9)
+    return np.exp(-np.abs((l ** beta - 1.0) / omega) ** rho)
+
+
+def force_velocity(v, l=1.0, V_max=-7.39, c_v0=-3.21, c_v1=4.17, b_v=0.62, a_v0=-3.12, a_v1=4.21,
+                   a_v2=-2.67):
+    """Two-branch Brown F_V(v, l); v in L_opt/s, + lengthening (array-like)."""
+    v = np.asarray(v, dtype=float)
+    lt = np.clip(np.asarray(l, dtype=float), 0.8, 1.2)
+    vs = np.maximum(v, V_max)
+    short = (V_max - vs) / (V_max + (c_v0 + c_v1 * lt) * vs)
+    vl = np.maximum(v, 0.0)
+    lng = (b_v - (a_v0 + a_v1 * lt + a_v2 * lt * lt) * vl) / (b_v + vl)
+    return np.maximum(np.where(v <= 0.0, short, lng), 0.0)
+
+
+def passive_force(l, k_stiff, l_eq, k1=0.03):
+    """F_P(l) = k_stiff·ln(1 + exp((l − l_eq)/k1)), in units of F_max (array-like)."""
+    x = (np.asarray(l, dtype=float) - l_eq) / k1
+    return k_stiff * (np.maximum(x, 0.0) + np.log1p(np.exp(-np.abs(x))))
+
+
+# ----------------------------------------------------------------------------- hot kernel
+def _muscle_step_py(length, velocity, u, act, P, C, alpha_up, alpha_down, force, ctrl):
+    """One physics step of all muscles, in place: activation update, force, ctrl = −force."""
+    beta, omega, rho, V_max = C[0], C[1], C[2], C[3]
+    c_v0, c_v1, b_v, a_v0, a_v1, a_v2, k1 = C[4], C[5], C[6], C[7], C[8], C[9], C[10]
+    for i in range(length.shape[0]):
+        ui = u[i]
+        if ui < 0.0:
+            ui = 0.0
+        elif ui > 1.0:
+            ui = 1.0
+        ai = act[i]
+        if ui > ai:
+            ai += alpha_up * (ui - ai)
+        else:
+            ai += alpha_down * (ui - ai)
+        act[i] = ai
+        inv_L = P[1, i]
+        l = length[i] * inv_L
+        v = velocity[i] * inv_L
+        lc = l if l > 1e-9 else 1e-9
+        fl = math.exp(-abs((lc ** beta - 1.0) / omega) ** rho)
+        lt = l
+        if lt < 0.8:
+            lt = 0.8
+        elif lt > 1.2:
+            lt = 1.2
+        if v <= 0.0:
+            vs = v if v > V_max else V_max
+            fv = (V_max - vs) / (V_max + (c_v0 + c_v1 * lt) * vs)
+        else:
+            fv = (b_v - (a_v0 + a_v1 * lt + a_v2 * lt * lt) * v) / (b_v + v)
+        if fv < 0.0:
+            fv = 0.0
+        x = (l - P[3, i]) / k1
+        if x > 0.0:
+            sp = x + math.log1p(math.exp(-x))
+        else:
+            sp = math.log1p(math.exp(x))
+        f = P[0, i] * (P[4, i] * ai * fl * fv + P[2, i] * sp)
+        force[i] = f
+        ctrl[i] = -f
+
+
+if HAVE_NUMBA:
+    muscle_step = numba.njit(cache=True, fastmath=False, nogil=True)(_muscle_step_py)
+else:  # pragma: no cover
+    muscle_step = _muscle_step_py
+
+
+class MuscleModel:
+    """Parameters and state of all muscles of a body, in flat-vector order.
+
+    ``step(length, velocity, ctrl)`` advances activation by one physics step from the current
+    excitation ``u`` (set with :meth:`set_excitation`), computes the tension of every muscle into
+    :attr:`force` and writes ``−force`` into ``ctrl`` (the tendon actuators' controls).
+    """
+
+    def __init__(self, spec: BodySpec, dt: float | None = None):
+        self.spec = spec
+        self.names = spec.muscle_names()
+        n = len(self.names)
+        self.n = n
+        mm = spec.muscle_model
+        self.C = np.array([getattr(mm, k) for k in _C_NAMES], dtype=float)
+        P = np.zeros((_P_ROWS, n))
+        for i, name in enumerate(self.names):
+            m = spec.muscle(name)
+            P[:, i] = (m.F_max, 1.0 / m.L_opt, m.k_stiff, m.l_eq, m.lam)
+        self.P = P
+        self.dt = float(dt if dt is not None else spec.physics.timestep_s)
+        self.u = np.zeros(n)
+        self.act = np.zeros(n)
+        self.force = np.zeros(n)
+        self._set_alphas()
+
+    def _set_alphas(self) -> None:
+        mm = self.spec.muscle_model
+        ta, td = mm.tau_act * 1e-3, mm.tau_deact * 1e-3
+        self.alpha_up = 1.0 if ta <= 0 else 1.0 - math.exp(-self.dt / ta)
+        self.alpha_down = 1.0 if td <= 0 else 1.0 - math.exp(-self.dt / td)
+
+    # parameters as named views (writable: changing them changes the model)
+    @property
+    def F_max(self) -> np.ndarray:
+        return self.P[0]
+
+    @property
+    def L_opt(self) -> np.ndarray:
+        return 1.0 / self.P[1]
+
+    @property
+    def k_stiff(self) -> np.ndarray:
+        return self.P[2]
+
+    @property
+    def l_eq(self) -> np.ndarray:
+        return self.P[3]
+
+    @property
+    def lam(self) -> np.ndarray:
+        return self.P[4]
+
+    def reset(self, activation: float | np.ndarray = 0.0) -> None:
+        self.act[:] = activation
+        self.u[:] = activation
+        self.force[:] = 0.0
+
+    def set_excitation(self, u) -> None:
+        self.u[:] = u
+
+    def step(self, length: np.ndarray, velocity: np.ndarray, ctrl: np.ndarray) -> np.ndarray:
+        muscle_step(length, velocity, self.u, self.act, self.P, self.C, self.alpha_up,
+                    self.alpha_down, self.force, ctrl)
+        return self.force
+
+    def forces(self, length, velocity, activation) -> np.ndarray:
+        """Tension for given lengths (m), velocities (m/s) and activations, without state change."""
+        mm = self.spec.muscle_model
+        l = np.asarray(length) * self.P[1]
+        v = np.asarray(velocity) * self.P[1]
+        fl = force_length(l, mm.beta, mm.omega, mm.rho)
+        fv = force_velocity(v, l, mm.V_max, mm.c_v0, mm.c_v1, mm.b_v, mm.a_v0, mm.a_v1, mm.a_v2)
+        fp = passive_force(l, self.P[2], self.P[3], mm.k1)
+        return self.P[0] * (self.P[4] * np.clip(activation, 0, 1) * fl * fv + fp)

@@ -1,0 +1,295 @@
+"""The paper's six tasks as dm_control ``composer`` Tasks (each a standard ``dm_env`` environment).
+
+=================  =========================================================================
+task               what (parameters, defaults)
+=================  =========================================================================
+``suspended``      torso fixed in the air, legs swing free (``height`` 0.55 m)
+``flat``           flat ground
+``slope``          flat ground, then an uphill ramp (``angle`` 5 deg, ``start`` 0.5 m)
+``step``           a box obstacle (``height`` 30 mm, ``width`` 500 mm, ``depth`` 600 mm,
+                   ``start`` 0.5 m: its near edge, ahead of the torso origin)
+``lateral_step``   a raised strip under the left feet (``height`` 10 mm, ``start`` 1.5 m,
+                   ``length`` 20 m, ``side`` left|right)
+``pendulum``       a bob (``mass`` 1.0 kg, radius 40 mm) on a 0.5 m massless string, held
+                   horizontal until ``release_time`` (1.0 s), hits the ``side`` front|right at
+                   its lowest point ``at`` (default: just in front of the head / right of the
+                   trunk of the standing cat)
+=================  =========================================================================
+
+Every task: the cat starts in its standing posture (joint angles 0, or ``posture``), dropped from
+``drop`` (30 mm) above standing height; action = 24 muscle excitations in [0, 1] (flat-vector
+order, :attr:`CatTask.muscle_names`); observation ``sensors`` = the flat sensor vector
+(:mod:`neurodsl.body.sensors`); reward = forward velocity of the torso; no termination (use the
+environment's ``time_limit``).  Each physics step the task computes the muscle forces from the
+current tendon lengths and velocities and sets the tendon actuators (``before_substep``), exactly as
+:class:`neurodsl.body.fastloop.FastCat` does — both give the same trajectory.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from dm_control import composer, mjcf
+from dm_control.composer.observation import observable
+from dm_env import specs
+
+from .builder import WORLD_CONAFFINITY, WORLD_CONTYPE, build_mjcf
+from .spec import BodySpec, load_body
+
+__all__ = ["TASKS", "CatEntity", "CatArena", "CatTask", "make_task", "make_env", "TASK_DEFAULTS"]
+
+TASK_DEFAULTS: dict[str, dict[str, Any]] = {
+    "suspended": {"height": 0.55},
+    "flat": {},
+    "slope": {"angle": 5.0, "start": 0.5},
+    "step": {"height": 0.03, "width": 0.5, "depth": 0.6, "start": 0.5},
+    "lateral_step": {"height": 0.01, "start": 1.5, "length": 20.0, "side": "left"},
+    "pendulum": {"mass": 1.0, "side": "front", "release_time": 1.0, "at": None, "radius": 0.04},
+}
+TASKS = tuple(TASK_DEFAULTS)
+STRING_LENGTH = 0.5
+
+
+class CatEntity(composer.Entity):
+    """The cat built from a body spec (MJCF model name ``cat``: elements are ``cat/...``)."""
+
+    def _build(self, spec: BodySpec):
+        self.spec = spec
+        self._mjcf_root = build_mjcf(spec, model_name="cat")
+
+    @property
+    def mjcf_model(self):
+        return self._mjcf_root
+
+
+class CatArena(composer.Arena):
+    """Ground plane, lights, sky; terrain features are added by the task."""
+
+    def _build(self, name="arena", physics=None):
+        super()._build(name=name)
+        r = self._mjcf_root
+        r.compiler.angle = "radian"
+        if physics is not None:
+            r.option.timestep = physics.timestep_s
+            r.option.integrator = physics.integrator
+            r.option.gravity = [0, 0, -physics.gravity]
+            r.option.iterations = physics.iterations
+        r.visual.headlight.ambient = [0.4, 0.4, 0.4]
+        r.visual.headlight.diffuse = [0.6, 0.6, 0.6]
+        r.asset.add("texture", name="grid", type="2d", builtin="checker", width=512, height=512,
+                    rgb1=[0.78, 0.80, 0.82], rgb2=[0.62, 0.65, 0.68])
+        r.asset.add("material", name="grid", texture="grid", texrepeat=[8, 8], reflectance=0.05)
+        r.asset.add("texture", name="sky", type="skybox", builtin="gradient",
+                    rgb1=[0.55, 0.7, 0.9], rgb2=[1, 1, 1], width=256, height=256)
+        self.floor = r.worldbody.add("geom", name="floor", type="plane", size=[20, 20, 0.1],
+                                     material="grid", contype=WORLD_CONTYPE,
+                                     conaffinity=WORLD_CONAFFINITY, friction=[1.0, 0.02, 0.002])
+        r.worldbody.add("light", name="sun", pos=[0, 0, 3], dir=[0, 0, -1], directional=True,
+                        diffuse=[0.7, 0.7, 0.7])
+
+    def add_box(self, name, center, half, euler=None, rgba=(0.55, 0.5, 0.45, 1)):
+        kw = dict(name=name, type="box", pos=[float(c) for c in center],
+                  size=[float(h) for h in half], rgba=rgba, contype=WORLD_CONTYPE,
+                  conaffinity=WORLD_CONAFFINITY, friction=[1.0, 0.02, 0.002])
+        if euler is not None:
+            kw["euler"] = [float(e) for e in euler]
+        return self._mjcf_root.worldbody.add("geom", **kw)
+
+
+class CatTask(composer.Task):
+    """One of :data:`TASKS` for a body spec; see the module docstring for the parameters."""
+
+    def __init__(self, kind: str = "flat", body: BodySpec | str | None = None, *,
+                 drop: float = 0.03, posture: dict[str, float] | None = None,
+                 control_timestep: float | None = None, **params):
+        if kind not in TASK_DEFAULTS:
+            from ..errors import SpecError, did_you_mean
+            raise SpecError(f"unknown task '{kind}'" + did_you_mean(kind, TASKS)
+                            + f" (tasks: {', '.join(TASKS)})")
+        unknown = set(params) - set(TASK_DEFAULTS[kind])
+        if unknown:
+            from ..errors import SpecError, did_you_mean
+            k = sorted(unknown)[0]
+            raise SpecError(f"task '{kind}' has no parameter '{k}'"
+                            + did_you_mean(k, TASK_DEFAULTS[kind])
+                            + f" (parameters: {', '.join(TASK_DEFAULTS[kind]) or 'none'})")
+        self.kind = kind
+        self.params = {**TASK_DEFAULTS[kind], **params}
+        self.spec = body if isinstance(body, BodySpec) else load_body(body)
+        self.drop = float(drop)
+        self.posture = dict(posture or {})
+        self._arena = CatArena(physics=self.spec.physics)
+        self._cat = CatEntity(self.spec)
+        if kind == "suspended":
+            frame = self._arena.attach(self._cat)
+            frame.pos = [0, 0, float(self.params["height"])]
+        else:
+            self._arena.add_free_entity(self._cat)
+        self._add_terrain()
+        dt = self.spec.physics.timestep_s
+        self.set_timesteps(control_timestep=control_timestep or dt, physics_timestep=dt)
+        self._core = None
+        self._sensors_obs = observable.Generic(self._observe_sensors)
+        self._sensors_obs.enabled = True
+
+    # ------------------------------------------------------------------ terrain
+    def _add_terrain(self) -> None:
+        p, a = self.params, self._arena
+        if self.kind == "slope":
+            ang = math.radians(float(p["angle"]))
+            hl, ht, x0 = 5.0, 0.1, float(p["start"])
+            # the ramp's top face passes through (x0, 0) and rises with +x
+            cx = x0 - (-hl * math.cos(ang) - ht * math.sin(ang))
+            cz = 0.0 - (-hl * math.sin(ang) + ht * math.cos(ang))
+            a.add_box("ramp", [cx, 0, cz], [hl, 1.0, ht], euler=[0, -ang, 0])
+        elif self.kind == "step":
+            h, w, dpt, x0 = (float(p[k]) for k in ("height", "width", "depth", "start"))
+            a.add_box("step", [x0 + dpt / 2, 0, h / 2], [dpt / 2, w / 2, h / 2])
+        elif self.kind == "lateral_step":
+            h, x0, ln = float(p["height"]), float(p["start"]), float(p["length"])
+            sgn = 1.0 if p["side"] == "left" else -1.0
+            a.add_box("strip", [x0 + ln / 2, sgn * 0.25, h / 2], [ln / 2, 0.25, h / 2])
+        elif self.kind == "pendulum":
+            self._add_pendulum()
+
+    def _add_pendulum(self) -> None:
+        p = self.params
+        side = p["side"]
+        if side not in ("front", "right"):
+            from ..errors import SpecError
+            raise SpecError(f"pendulum side must be 'front' or 'right', not '{side}'")
+        r = float(p["radius"])
+        h0 = self.spec.torso.height
+        if p["at"] is not None:
+            at = [float(v) for v in p["at"]]
+        elif side == "front":
+            front = max(_geom_extent_x(g) for g in self.spec.torso.geoms)
+            at = [front + r + 0.005, 0.0, h0 + 0.06]
+        else:
+            half = max(_geom_extent_y(g) for g in self.spec.torso.geoms)
+            at = [0.0, -(half + r + 0.005), h0 + 0.02]
+        pivot = [at[0], at[1], at[2] + STRING_LENGTH]
+        axis = [0, 1, 0] if side == "front" else [1, 0, 0]
+        wb = self._arena.mjcf_model.worldbody
+        b = wb.add("body", name="pendulum", pos=pivot)
+        b.add("joint", name="pendulum_hinge", type="hinge", axis=axis, damping=0.0)
+        b.add("geom", name="string", type="capsule", fromto=[0, 0, 0, 0, 0, -STRING_LENGTH + r],
+              size=[0.002], mass=1e-6, contype=0, conaffinity=0, rgba=[0.2, 0.2, 0.2, 1])
+        b.add("geom", name="bob", type="sphere", pos=[0, 0, -STRING_LENGTH], size=[r],
+              mass=float(p["mass"]), contype=WORLD_CONTYPE, conaffinity=WORLD_CONAFFINITY,
+              rgba=[0.3, 0.3, 0.8, 1])
+        # held horizontal by a joint equality until release_time
+        self._arena.mjcf_model.equality.add("joint", name="pendulum_hold", joint1="pendulum_hinge",
+                                            polycoef=[-math.pi / 2, 0, 0, 0, 0])
+
+    # ------------------------------------------------------------------ composer API
+    @property
+    def root_entity(self):
+        return self._arena
+
+    @property
+    def cat(self) -> CatEntity:
+        return self._cat
+
+    @property
+    def muscle_names(self) -> list[str]:
+        return self.spec.muscle_names()
+
+    def action_spec(self, physics):
+        n = len(self.spec.muscle_names())
+        return specs.BoundedArray((n,), np.float64, np.zeros(n), np.ones(n),
+                                  name="\t".join(self.spec.muscle_names()))
+
+    @property
+    def task_observables(self):
+        return {"sensors": self._sensors_obs}
+
+    def core(self, physics):
+        from .fastloop import CatCore
+        ptr = physics.model.ptr
+        if self._core is None or self._core.model is not ptr:
+            self._core = CatCore(self.spec, ptr, release_time=self.release_time)
+        return self._core
+
+    @property
+    def release_time(self) -> float | None:
+        return float(self.params["release_time"]) if self.kind == "pendulum" else None
+
+    def initial_state(self, model) -> tuple[np.ndarray, np.ndarray]:
+        """(qpos, qvel) of the task's start, for a compiled ``mujoco.MjModel`` of this task."""
+        import mujoco
+
+        qpos = model.qpos0.copy()
+        qvel = np.zeros(model.nv)
+        if self.kind != "suspended":
+            jid = _free_joint(model)
+            a = model.jnt_qposadr[jid]
+            qpos[a:a + 7] = [0, 0, self.spec.torso.height + self.drop, 1, 0, 0, 0]
+        for name, val in self.posture.items():
+            j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "cat/" + name.replace(".", "_"))
+            if j < 0:
+                from ..errors import SpecError, did_you_mean
+                raise SpecError(f"posture: unknown joint '{name}'"
+                                + did_you_mean(name, self.spec.joint_names()))
+            qpos[model.jnt_qposadr[j]] = float(val)
+        if self.kind == "pendulum":
+            j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "pendulum_hinge")
+            qpos[model.jnt_qposadr[j]] = -math.pi / 2
+        return qpos, qvel
+
+    def initialize_episode(self, physics, random_state):
+        m, d = physics.model.ptr, physics.data.ptr
+        qpos, qvel = self.initial_state(m)
+        d.qpos[:] = qpos
+        d.qvel[:] = qvel
+        d.eq_active[:] = m.eq_active0
+        self.core(physics).reset(d)
+
+    def before_step(self, physics, action, random_state):
+        self.core(physics).muscles.set_excitation(action)
+
+    def before_substep(self, physics, action, random_state):
+        self.core(physics).pre_step(physics.data.ptr)
+
+    def _observe_sensors(self, physics):
+        core = self.core(physics)
+        return core.read_sensors(physics.data.ptr, np.empty(core.n_sensors))
+
+    def get_reward(self, physics):
+        return float(physics.data.ptr.sensordata[self.core(physics).sensor_adr + 83])
+
+
+def _free_joint(model) -> int:
+    import mujoco
+    for j in range(model.njnt):
+        if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
+            return j
+    raise ValueError("model has no free joint")
+
+
+def _geom_extent_x(g) -> float:
+    if g.fromto is not None:
+        return max(g.fromto[0], g.fromto[3]) + g.size[0]
+    return (g.pos or [0, 0, 0])[0] + g.size[0]
+
+
+def _geom_extent_y(g) -> float:
+    if g.fromto is not None:
+        return max(abs(g.fromto[1]), abs(g.fromto[4])) + g.size[0]
+    return abs((g.pos or [0, 0, 0])[1]) + (g.size[1] if g.type == "box" and len(g.size) > 1 else g.size[0])
+
+
+def make_task(kind: str = "flat", body: BodySpec | str | None = None, **params) -> CatTask:
+    """A :class:`CatTask` (``params``: the task's parameters, ``drop``, ``posture``,
+    ``control_timestep``)."""
+    return CatTask(kind, body, **params)
+
+
+def make_env(kind: str = "flat", body: BodySpec | str | None = None, *, time_limit: float = float("inf"),
+             seed: int | None = None, **params) -> composer.Environment:
+    """A ``composer.Environment`` (a ``dm_env.Environment``) for one task."""
+    task = make_task(kind, body, **params)
+    return composer.Environment(task, time_limit=time_limit, random_state=seed,
+                                strip_singleton_obs_buffer_dim=True)
