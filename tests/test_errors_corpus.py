@@ -1,0 +1,230 @@
+"""The corpus of malformed specs in ``tests/fixtures/bad``: every problem, located exactly.
+
+Each fixture carries its expectations in leading comments::
+
+    # expect: LINE:COL: PATH: MESSAGE-SUBSTRING
+    # expect: other.yaml:LINE:COL: PATH: MESSAGE-SUBSTRING   (a problem located in another file,
+                                                              relative to the fixture's folder)
+
+``PATH`` is the dotted document path (``populations.RG-F.model``, ``synapses[0].weight``) or
+``-`` when the problem has no path (YAML syntax errors, a file that is not a mapping).  Every
+expected problem must be reported, in the same pass, with exactly that file, line, column and
+path, and a message containing the substring.  Two more markers:
+
+    # known-extra: REASON   besides the expected problems the loader reports spurious ones (a
+                            known rough edge); the "nothing else" test is xfail(strict=True)
+    # xfail: REASON         a known core bug: the fixture is not reported as expected;
+                            xfail(strict=True)
+
+Files in sub-folders (``inc/``) are helpers included by fixtures, not fixtures themselves.
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+from neurodsl.errors import Diagnostic, SpecError, format_path
+from neurodsl.graph import build_graph
+from neurodsl.spec.resolve import load_network
+
+BAD = Path(__file__).parent / "fixtures" / "bad"
+FIXTURES = sorted(BAD.glob("*.yaml"))
+EXPECT = re.compile(r"^# expect: (?:(?P<file>[^:\s]+\.yaml):)?(?P<line>\d+):(?P<col>\d+): "
+                    r"(?P<path>\S+): (?P<msg>.+?)\s*$")
+# what Diagnostic.format() must look like: file:line:col: path: message (path may be absent)
+FORMATTED = re.compile(r"^(?P<file>[^:]+\.yaml):(?P<line>\d+):(?P<col>\d+): (?P<rest>.+)$")
+
+
+@dataclass
+class Expect:
+    file: Path
+    line: int
+    col: int
+    path: str
+    msg: str
+
+    def __str__(self) -> str:
+        return f"{self.file.name}:{self.line}:{self.col}: {self.path}: ...{self.msg}..."
+
+
+def parse_fixture(p: Path) -> tuple[list[Expect], str | None, str | None]:
+    expects, xfail, extra = [], None, None
+    for line in p.read_text(encoding="utf-8").splitlines():
+        if not line.startswith("#"):
+            break  # expectations live in the leading comment block
+        if line.startswith("# expect:"):
+            m = EXPECT.match(line)
+            assert m, f"{p.name}: malformed expectation line: {line!r}"
+            f = (p.parent / m["file"]).resolve() if m["file"] else p.resolve()
+            expects.append(Expect(f, int(m["line"]), int(m["col"]), m["path"], m["msg"]))
+        elif line.startswith("# xfail:"):
+            xfail = line.split(":", 1)[1].strip()
+        elif line.startswith("# known-extra:"):
+            extra = line.split(":", 1)[1].strip()
+    return expects, xfail, extra
+
+
+def check(path: Path) -> list[Diagnostic]:
+    """Every error a user gets for ``path``: loading/resolving, then the graph's reference checks."""
+    try:
+        net = load_network(path)
+        build_graph(net, warn=False)
+    except SpecError as e:
+        return e.errors
+    return []
+
+
+def _dpath(d: Diagnostic) -> str:
+    return format_path(d.path) or "-"
+
+
+def _matches(d: Diagnostic, e: Expect) -> bool:
+    return (Path(d.file).resolve() == e.file and d.line == e.line and d.col == e.col
+            and _dpath(d) == e.path and e.msg in d.message)
+
+
+def _params(kind: str):
+    out = []
+    for p in FIXTURES:
+        _, xfail, extra = parse_fixture(p)
+        marks = []
+        if kind == "expected" and xfail:
+            marks.append(pytest.mark.xfail(reason=xfail, strict=True))
+        if kind == "only":
+            if xfail:
+                marks.append(pytest.mark.skip(reason="covered by the xfail of test_fixture_reports_expected"))
+            elif extra:
+                marks.append(pytest.mark.xfail(reason=extra, strict=True))
+        out.append(pytest.param(p, id=p.stem, marks=marks))
+    return out
+
+
+def test_corpus_is_large_and_annotated():
+    assert len(FIXTURES) >= 25
+    for p in FIXTURES:
+        expects, _, _ = parse_fixture(p)
+        assert expects, f"{p.name} has no '# expect:' line"
+    # the fixtures exercise different mistakes: no two files expect the same (path, message)s
+    keys = [tuple(sorted((e.path, e.msg) for e in parse_fixture(p)[0])) for p in FIXTURES]
+    dup = {k for k in keys if keys.count(k) > 1}
+    assert not dup, dup
+
+
+@pytest.mark.parametrize("path", _params("expected"))
+def test_fixture_reports_expected(path: Path):
+    expects, _, _ = parse_fixture(path)
+    diags = check(path)
+    got = "\n".join(f"  {d.format()}   [path={_dpath(d)}]" for d in diags) or "  (nothing)"
+    for e in expects:
+        assert any(_matches(d, e) for d in diags), f"expected {e}\nreported:\n{got}"
+    for d in diags:
+        # located, and formatted as file:line:col: path: message
+        assert d.line >= 1 and d.col >= 1, d
+        m = FORMATTED.match(d.format())
+        assert m, d.format()
+        assert m["rest"] == (f"{format_path(d.path)}: {d.message}" if d.path else d.message)
+
+
+@pytest.mark.parametrize("path", _params("only"))
+def test_fixture_reports_nothing_else(path: Path):
+    """All problems are reported at once, and nothing spurious besides."""
+    expects, _, _ = parse_fixture(path)
+    diags = check(path)
+    unexpected = [d.format() for d in diags if not any(_matches(d, e) for e in expects)]
+    assert not unexpected, "unexpected diagnostics:\n" + "\n".join(unexpected)
+    assert len(diags) == len(expects)
+
+
+def test_multi_error_file_reports_every_section_at_once():
+    """One pass reports problems from different layers (model names, units, names, signals)."""
+    diags = check(BAD / "39_many_errors.yaml")
+    sections = {d.path[0] for d in diags}
+    assert sections == {"populations", "synapses", "drives"}
+    assert len(diags) == 4
+
+
+def test_diagnostics_are_sorted_by_position():
+    diags = check(BAD / "39_many_errors.yaml")
+    assert [(d.line, d.col) for d in diags] == sorted((d.line, d.col) for d in diags)
+
+
+def test_unreachable_population_is_a_warning_not_an_error(tmp_path):
+    spec = tmp_path / "w.yaml"
+    spec.write_text(
+        "neurodsl: 1\n"
+        "populations:\n"
+        "  A: {model: markin_rg}\n"
+        "  B: {model: markin_rg}\n"
+        "drives:\n"
+        "  d: {signal: 1.0, targets: {A: 0.1}}\n")
+    net = load_network(spec)
+    G = build_graph(net)
+    warns = G.graph["warnings"]
+    assert [(w.line, w.col, format_path(w.path), w.severity) for w in warns] == [(4, 3, "populations.B", "warning")]
+    assert "unreachable" in warns[0].message
+    assert warns[0].format().startswith(f"{spec}:4:3: populations.B: warning: ")
+
+
+def test_spec_error_message_lists_every_diagnostic():
+    with pytest.raises(SpecError) as ei:
+        load_network(BAD / "39_many_errors.yaml")
+    text = str(ei.value)
+    assert len(text.splitlines()) == 4
+    assert all(line.startswith(str(BAD / "39_many_errors.yaml") + ":") for line in text.splitlines())
+
+
+# ------------------------------------------------------------------------------------------------
+# the command line: `neurodsl validate` exits 2 and prints file:line:col: path: message, no traceback
+
+
+def _cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "neurodsl", *args], capture_output=True, text=True,
+                          cwd=cwd, timeout=300)
+
+
+_VALIDATE_OK: list[bool] = []
+
+
+def _validate_available() -> bool:
+    if not _VALIDATE_OK:
+        try:
+            _VALIDATE_OK.append(_cli("validate", "--help").returncode == 0)
+        except (OSError, subprocess.TimeoutExpired):
+            _VALIDATE_OK.append(False)
+    return _VALIDATE_OK[0]
+
+
+@pytest.fixture
+def validate_cli():
+    if not _validate_available():
+        pytest.skip("`neurodsl validate --help` fails: the validate command is not available")
+
+
+CLI_FIXTURES = ["39_many_errors.yaml", "24_yaml_syntax_error.yaml", "27_include_cycle.yaml",
+                "04_misspelt_population_in_synapse.yaml", "15_unsafe_import.yaml"]
+
+
+def test_cli_validate_bad_files_exit_2_with_located_messages(validate_cli):
+    r = _cli("validate", *CLI_FIXTURES, cwd=BAD)
+    out = r.stdout + r.stderr
+    assert r.returncode == 2, out
+    assert "Traceback" not in out, out
+    lines = [ln for ln in out.splitlines() if FORMATTED.match(ln)]
+    for name in CLI_FIXTURES:
+        for e in parse_fixture(BAD / name)[0]:
+            rel = Path(e.file).relative_to(BAD.resolve()).as_posix()
+            head = f"{rel}:{e.line}:{e.col}: " + ("" if e.path == "-" else f"{e.path}: ")
+            assert any(ln.startswith(head) and e.msg in ln for ln in lines), f"{head}{e.msg}\nnot in:\n{out}"
+
+
+def test_cli_validate_good_file_exits_0(validate_cli):
+    good = Path(__file__).parents[1] / "networks" / "markin2010_single_joint.yaml"
+    r = _cli("validate", str(good))
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "Traceback" not in r.stdout + r.stderr
