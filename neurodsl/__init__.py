@@ -1,7 +1,26 @@
-"""neurodsl: a declarative neural-simulation language and network builder for neuromechanics."""
+"""neurodsl: a declarative neural-simulation language and network builder for neuromechanics.
+
+The layers, each usable alone:
+
+* spec — :func:`load_network` reads YAML (pydantic schema, located errors) into a
+  :class:`ResolvedNetwork` (names, units, expressions over named variables resolved);
+* graph — :func:`build_graph` makes a typed networkx graph and checks references;
+* compile — :func:`compile_network` lays out arrays and loads generated numba kernels;
+* integrate — :func:`simulate` composes a compiled network, an integrator and a recorder.
+"""
 
 __version__ = "0.1.0"
 
+from .analysis.rhythm import bursts, rhythm_summary  # noqa: E402
+from .compile import CompiledNetwork, compile_network  # noqa: E402
 from .errors import Diagnostic, NumericError, SpecError, SpecWarning  # noqa: E402
+from .expr import parse_expr  # noqa: E402
+from .graph import build_graph  # noqa: E402
+from .simulate import SimulationResult, simulate  # noqa: E402
+from .spec.resolve import ResolvedNetwork, library_models, load_network  # noqa: E402
 
-__all__ = ["__version__", "Diagnostic", "NumericError", "SpecError", "SpecWarning"]
+__all__ = [
+    "__version__", "load_network", "ResolvedNetwork", "build_graph", "compile_network", "CompiledNetwork",
+    "simulate", "SimulationResult", "rhythm_summary", "bursts", "parse_expr", "library_models",
+    "Diagnostic", "SpecError", "NumericError", "SpecWarning",
+]

@@ -1,0 +1,114 @@
+"""Headless rendering: frames, PNG snapshots and MP4/GIF videos with a camera that follows the cat.
+
+Rendering needs an OpenGL backend without a display: set ``MUJOCO_GL=egl`` (works here with no
+extra package; GPU or Mesa EGL) or ``MUJOCO_GL=osmesa`` (needs the Debian package
+``libosmesa6``).  ``scripts/setup_headless.sh`` checks which one works.  :func:`ensure_gl` picks
+``egl`` if nothing is set, before MuJoCo is imported by the renderer.
+
+The default camera ``cat/track`` (mode ``trackcom``) looks at the cat from its right side and
+follows its centre of mass; ``cat/side`` is fixed to the torso.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+__all__ = ["ensure_gl", "Recorder", "render_run", "snapshot"]
+
+
+def ensure_gl(default: str = "egl") -> str:
+    """Set ``MUJOCO_GL`` (and ``PYOPENGL_PLATFORM``) to ``default`` unless already set."""
+    gl = os.environ.setdefault("MUJOCO_GL", default)
+    if gl in ("egl", "osmesa"):
+        os.environ.setdefault("PYOPENGL_PLATFORM", gl)
+    return gl
+
+
+class Recorder:
+    """Renders frames of a (model, data) pair with ``mujoco.Renderer``."""
+
+    def __init__(self, model, width: int = 640, height: int = 360, camera: str = "cat/track"):
+        ensure_gl()
+        import mujoco
+
+        self.model = model
+        self.renderer = mujoco.Renderer(model, height=height, width=width)
+        self.camera = camera
+        self.option = mujoco.MjvOption()
+        self.option.flags[mujoco.mjtVisFlag.mjVIS_TENDON] = True
+        self.frames: list[np.ndarray] = []
+
+    def frame(self, data) -> np.ndarray:
+        self.renderer.update_scene(data, camera=self.camera, scene_option=self.option)
+        img = self.renderer.render()
+        self.frames.append(img.copy())
+        return img
+
+    def write(self, path: str | Path, fps: float = 30) -> Path:
+        import imageio.v2 as imageio
+
+        p = Path(path)
+        p.parent.mkdir(parents=True, exist_ok=True)
+        if p.suffix.lower() == ".gif":
+            imageio.mimsave(p, self.frames, duration=1.0 / fps, loop=0)
+        elif p.suffix.lower() in (".png", ".jpg", ".jpeg"):
+            imageio.imwrite(p, self.frames[-1])
+        else:
+            with imageio.get_writer(p, fps=fps, codec="libx264", quality=7,
+                                    macro_block_size=8) as w:
+                for f in self.frames:
+                    w.append_data(f)
+        return p
+
+    def close(self) -> None:
+        self.renderer.close()
+
+
+def render_run(out: str | Path, *, body=None, task: str = "flat", duration: float = 2.0,
+               excitation: np.ndarray | float | Callable | None = 0.2, seed: int = 0, fps: float = 30,
+               width: int = 640, height: int = 360, camera: str = "cat/track",
+               task_params: dict | None = None) -> Path:
+    """Run the cat (:class:`FastCat`) and write a video (``.mp4``/``.gif``) or a ``.png``.
+
+    ``excitation``: a constant, a (24,) vector, ``"random"`` (a new uniform [0, 0.5] draw every
+    100 ms) or a callable ``f(t, sensors) -> (24,)``.
+    """
+    ensure_gl()
+    from .fastloop import FastCat
+
+    cat = FastCat(body, task, **(task_params or {}))
+    rec = Recorder(cat.model, width, height, camera)
+    rng = np.random.default_rng(seed)
+    s = np.empty(cat.n_sensors)
+    n_steps = int(round(duration / cat.dt))
+    every = max(1, int(round(1.0 / (fps * cat.dt))))
+    u = np.zeros(cat.n_muscles)
+    for k in range(n_steps):
+        if callable(excitation):
+            u[:] = excitation(cat.time, cat.read_sensors(s))
+        elif isinstance(excitation, str):
+            if excitation != "random":
+                raise ValueError("excitation must be a number, a vector, 'random' or a callable")
+            if k % 100 == 0:
+                u[:] = rng.uniform(0.0, 0.5, cat.n_muscles)
+        else:
+            u[:] = excitation if excitation is not None else 0.0
+        cat.set_excitation(u)
+        cat.step()
+        if k % every == 0:
+            rec.frame(cat.data)
+    p = rec.write(out, fps=1.0 / (every * cat.dt))
+    rec.close()
+    return p
+
+
+def snapshot(out: str | Path, *, body=None, task: str = "flat", settle: float = 0.5,
+             excitation: float = 0.2, width: int = 960, height: int = 540,
+             camera: str = "cat/track") -> Path:
+    """A PNG of the cat after ``settle`` s of constant co-activation."""
+    return render_run(out, body=body, task=task, duration=max(settle, 0.002), excitation=excitation,
+                      width=width, height=height, camera=camera, fps=1.0 / max(settle, 0.002))

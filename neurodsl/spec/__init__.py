@@ -1,0 +1,1 @@
+"""Spec layer: document schema (pydantic) and resolution of names, units and expressions."""
