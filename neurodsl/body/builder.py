@@ -98,7 +98,7 @@ def leg_geometry(spec: BodySpec, leg_type: str) -> dict:
 
 
 def _r(v) -> list[float]:
-    return [round(float(a), 6) for a in v]
+    return [round(float(a), 9) for a in v]
 
 
 def build_mjcf(spec: BodySpec, *, free: bool = False, model_name: str | None = None) -> mjcf.RootElement:
@@ -203,7 +203,7 @@ def build_mjcf(spec: BodySpec, *, free: bool = False, model_name: str | None = N
         root.sensor.add("tendonvel", name=f"{t}_vel", tendon=t)
     for s in L.mj_touch:
         root.sensor.add("touch", name=f"{s}_load", site=s)
-    root.sensor.add("framepos", name="torso_pos", objtype="body", objname="torso")
-    root.sensor.add("framequat", name="torso_quat", objtype="body", objname="torso")
-    root.sensor.add("framelinvel", name="torso_linvel", objtype="body", objname="torso")
+    root.sensor.add("framepos", name="torso_pos", objtype="xbody", objname="torso")
+    root.sensor.add("framequat", name="torso_quat", objtype="xbody", objname="torso")
+    root.sensor.add("framelinvel", name="torso_linvel", objtype="xbody", objname="torso")
     return root

@@ -75,7 +75,7 @@ def force_velocity(v, l=1.0, V_max=-7.39, c_v0=-3.21, c_v1=4.17, b_v=0.62, a_v0=
     return np.maximum(np.where(v <= 0.0, short, lng), 0.0)
 
 
-def passive_force(l, k_stiff, l_eq, k1=0.03):
+def passive_force(l, k_stiff, l_eq, k1=0.01):
     """F_P(l) = k_stiff·ln(1 + exp((l − l_eq)/k1)), in units of F_max (array-like)."""
     x = (np.asarray(l, dtype=float) - l_eq) / k1
     return k_stiff * (np.maximum(x, 0.0) + np.log1p(np.exp(-np.abs(x))))

@@ -108,7 +108,16 @@ def render_run(out: str | Path, *, body=None, task: str = "flat", duration: floa
 
 def snapshot(out: str | Path, *, body=None, task: str = "flat", settle: float = 0.5,
              excitation: float = 0.2, width: int = 960, height: int = 540,
-             camera: str = "cat/track") -> Path:
-    """A PNG of the cat after ``settle`` s of constant co-activation."""
-    return render_run(out, body=body, task=task, duration=max(settle, 0.002), excitation=excitation,
-                      width=width, height=height, camera=camera, fps=1.0 / max(settle, 0.002))
+             camera: str = "cat/track", task_params: dict | None = None) -> Path:
+    """A PNG of the cat after ``settle`` s of constant co-activation ``excitation``."""
+    ensure_gl()
+    from .fastloop import FastCat
+
+    cat = FastCat(body, task, **(task_params or {}))
+    cat.set_excitation(np.full(cat.n_muscles, excitation))
+    cat.step(int(round(settle / cat.dt)))
+    rec = Recorder(cat.model, width, height, camera)
+    rec.frame(cat.data)
+    p = rec.write(out)
+    rec.close()
+    return p

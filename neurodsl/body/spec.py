@@ -160,7 +160,7 @@ class MuscleModelSpec(_Strict):
     a_v0: float = -3.12
     a_v1: float = 4.21
     a_v2: float = -2.67
-    k1: float = Field(0.03, gt=0, description="softness of the passive element F_P (l/L_opt units)")
+    k1: float = Field(0.01, gt=0, description="softness of the passive element F_P (l/L_opt units)")
     tau_act: TimeMs = Field(0.0, ge=0, description="activation time constant (0: instantaneous)")
     tau_deact: TimeMs = Field(0.0, ge=0, description="deactivation time constant (0: instantaneous)")
 

@@ -1,0 +1,89 @@
+"""Brown-type muscle model: shapes of F_L, F_V, F_P; the compiled kernel matches the reference."""
+import numpy as np
+import pytest
+
+from neurodsl.body.muscles import MuscleModel, force_length, force_velocity, passive_force
+
+
+def test_force_length_peaks_at_L_opt():
+    l = np.linspace(0.5, 1.7, 12001)
+    fl = force_length(l)
+    assert l[np.argmax(fl)] == pytest.approx(1.0, abs=1e-3)
+    assert force_length(1.0) == pytest.approx(1.0)
+    assert np.all(fl <= 1.0 + 1e-12)
+    assert force_length(0.6) < 0.7 and force_length(1.6) < 0.7
+
+
+def test_force_velocity_branches():
+    for l in (0.8, 1.0, 1.2):
+        assert force_velocity(0.0, l) == pytest.approx(1.0)
+        v_short = np.linspace(-7.0, -1e-3, 50)
+        v_long = np.linspace(1e-3, 5.0, 50)
+        assert np.all(force_velocity(v_short, l) < 1.0)
+        assert np.all(force_velocity(v_long, l) > 1.0)
+        assert np.all(np.diff(force_velocity(np.linspace(-7, 5, 200), l)) > 0)  # monotone
+    assert force_velocity(-7.39) == pytest.approx(0.0, abs=1e-12)
+    assert force_velocity(-20.0) == 0.0  # beyond V_max: no force
+
+
+def test_passive_zero_below_equilibrium_and_rising_above():
+    k1 = 0.01
+    below = np.linspace(0.5, 0.9 - 7 * k1, 50)
+    assert np.all(passive_force(below, 0.2, 0.9, k1) < 1e-3 * 0.2)
+    above = np.linspace(0.9, 1.5, 50)
+    fp = passive_force(above, 0.2, 0.9, k1)
+    assert np.all(np.diff(fp) > 0)
+    # slope k_stiff/k1 well above l_eq
+    assert (fp[-1] - fp[-2]) / (above[-1] - above[-2]) == pytest.approx(0.2 / k1, rel=1e-3)
+    # stiffer with k_stiff, later with l_eq
+    assert passive_force(1.0, 0.4, 0.9, k1) > passive_force(1.0, 0.2, 0.9, k1)
+    assert passive_force(1.0, 0.2, 0.95, k1) < passive_force(1.0, 0.2, 0.9, k1)
+
+
+def test_kernel_matches_reference(spec):
+    mm = MuscleModel(spec)
+    rng = np.random.default_rng(1)
+    L = mm.L_opt * rng.uniform(0.5, 1.7, mm.n)
+    V = mm.L_opt * rng.uniform(-8, 6, mm.n)
+    a = rng.uniform(0, 1, mm.n)
+    mm.set_excitation(a)
+    ctrl = np.zeros(mm.n)
+    F = mm.step(L, V, ctrl).copy()
+    assert np.allclose(F, mm.forces(L, V, a), rtol=1e-12, atol=1e-9)
+    assert np.allclose(ctrl, -F)
+    assert np.all(F >= 0)
+
+
+def test_output_gain_lambda_scales_active_force(spec):
+    mm = MuscleModel(spec)
+    L, V = mm.L_opt * 1.0, np.zeros(mm.n)
+    mm.lam[:] = 1.0
+    f1 = mm.forces(L, V, 0.5) - mm.forces(L, V, 0.0)
+    mm.lam[:] = 2.0
+    f2 = mm.forces(L, V, 0.5) - mm.forces(L, V, 0.0)
+    assert np.allclose(f2, 2 * f1)
+    # active force at L_opt, v = 0, a = 1 equals λ·F_max
+    mm.lam[:] = 1.0
+    assert np.allclose(mm.forces(L, V, 1.0) - mm.forces(L, V, 0.0), mm.F_max)
+
+
+def test_activation_dynamics(spec):
+    s = spec.model_copy(deep=True)
+    s.muscle_model.tau_act = 20.0   # ms
+    s.muscle_model.tau_deact = 40.0
+    mm = MuscleModel(s, dt=0.001)
+    L, V, c = mm.L_opt.copy(), np.zeros(mm.n), np.zeros(mm.n)
+    mm.set_excitation(1.0)
+    for _ in range(20):
+        mm.step(L, V, c)
+    assert mm.act[0] == pytest.approx(1 - np.exp(-1), rel=1e-9)
+    mm.set_excitation(0.0)
+    for _ in range(40):
+        mm.step(L, V, c)
+    assert mm.act[0] == pytest.approx((1 - np.exp(-1)) * np.exp(-1), rel=1e-9)
+    # instantaneous by default, and excitation is clipped to [0, 1]
+    mm0 = MuscleModel(spec)
+    mm0.set_excitation(np.linspace(-1, 2, mm0.n))
+    mm0.step(L, V, c)
+    assert np.all((mm0.act >= 0) & (mm0.act <= 1))
+    assert mm0.act[mm0.n // 2] == pytest.approx(np.clip(np.linspace(-1, 2, mm0.n), 0, 1)[mm0.n // 2])
