@@ -32,7 +32,7 @@ from .model import ModelIR
 
 __all__ = ["generate_module", "load_kernels", "cache_dir"]
 
-KERNEL_VERSION = "4"
+KERNEL_VERSION = "7"
 
 
 def cache_dir() -> Path:
@@ -75,7 +75,8 @@ def _group_code(g: int, ir: ModelIR, channel_of_input: dict[str, int], lin: bool
     for j, s in enumerate(ir.state):
         L.append(f"        dydt[so{g} + {j}*{n} + i] = {to_source(ir.rhs[s], sym)}")
         if lin:
-            L.append(f"        lin[so{g} + {j}*{n} + i] = {to_source(ir.linear_coeff[s], sym)}")
+            L.append(f"        if want_lin:")
+            L.append(f"            lin[so{g} + {j}*{n} + i] = {to_source(ir.linear_coeff[s], sym)}")
     return L
 
 
@@ -127,13 +128,26 @@ def generate_module(groups: list[tuple[ModelIR, dict[str, int]]], transforms: li
         "def _sign(x):",
         "    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)",
         "",
+        "@njit(cache=True, inline='always')",
+        "def _pow2(x):",
+        "    return x * x",
+        "",
+        "@njit(cache=True, inline='always')",
+        "def _pow3(x):",
+        "    return x * x * x",
+        "",
+        "@njit(cache=True, inline='always')",
+        "def _pow4(x):",
+        "    x2 = x * x",
+        "    return x2 * x2",
+        "",
         "@njit(cache=True)",
         "def outputs(t, y, P, out, layout):",
         f"    ({sig_args}{',' if G == 1 else ''}) = layout",
     ]
     for g, (ir, _) in enumerate(groups):
         L += _output_code(g, ir)
-    L += ["", "@njit(cache=True)", "def derivs(t, y, P, G, dydt, lin, layout):",
+    L += ["", "@njit(cache=True)", "def derivs(t, y, P, G, dydt, lin, want_lin, layout):",
           f"    ({sig_args}{',' if G == 1 else ''}) = layout"]
     for g, (ir, chans) in enumerate(groups):
         L += _group_code(g, ir, chans, lin=True)
@@ -172,7 +186,7 @@ def table_value(tab_t, tab_v, tab_n, tab_hold, b, j, t):
 
 
 @njit(cache=True)
-def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv):
+def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, want_lin=True):
     (P, W, syn_src, syn_tgt, syn_ch, tab_t, tab_v, tab_n, tab_hold, drv_tab, dg_drv, dg_tgt,
      dg_ch, DG, u_tab, u_ext, FP, fbt_path, fbt_tgt, fbt_ch, FW, layout) = net
     Pb = P[b]
@@ -193,7 +207,7 @@ def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv):
         transforms(t, u, FP[b], fbv)
         for e in range(fbt_path.shape[0]):
             G[fbt_ch[e], fbt_tgt[e]] += FW[b, e] * fbv[fbt_path[e]]
-    derivs(t, yb, Pb, G, dydt, lin, layout)
+    derivs(t, yb, Pb, G, dydt, lin, want_lin, layout)
 
 
 @njit(cache=True)
@@ -213,16 +227,16 @@ def step_member(yb, t, h, nsub, method, b, net, ext, work):
             for i in range(S):
                 yb[i] += h * dydt[i] * _phi(lin[i] * h)
         elif method == 1:  # classic RK4
-            evaluate(t, yb, b, net, ext, out, G, k1, lin, u, fbv, dv)
+            evaluate(t, yb, b, net, ext, out, G, k1, lin, u, fbv, dv, False)
             for i in range(S):
                 ys[i] = yb[i] + 0.5 * h * k1[i]
-            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k2, lin, u, fbv, dv)
+            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k2, lin, u, fbv, dv, False)
             for i in range(S):
                 ys[i] = yb[i] + 0.5 * h * k2[i]
-            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k3, lin, u, fbv, dv)
+            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k3, lin, u, fbv, dv, False)
             for i in range(S):
                 ys[i] = yb[i] + h * k3[i]
-            evaluate(t + h, ys, b, net, ext, out, G, k4, lin, u, fbv, dv)
+            evaluate(t + h, ys, b, net, ext, out, G, k4, lin, u, fbv, dv, False)
             for i in range(S):
                 yb[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
         elif method == 3:  # exponential midpoint (2nd order): linearise at the half step
@@ -233,7 +247,7 @@ def step_member(yb, t, h, nsub, method, b, net, ext, work):
             for i in range(S):
                 yb[i] += h * _phi(lin[i] * h) * (k2[i] + lin[i] * (ys[i] - yb[i]))
         else:  # forward Euler
-            evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv)
+            evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, False)
             for i in range(S):
                 yb[i] += h * dydt[i]
         t += h
@@ -274,7 +288,7 @@ def run(Y, t0, h, nsub, method, nsteps, rec_every, rec_state, rec_out, buf_state
         for n in range(nsteps + 1):
             if n % rec_every == 0 and r < buf_state.shape[1]:
                 if rec_out.shape[0] > 0:
-                    evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv)
+                    outputs(t, yb, net[0][b], out, net[21])
                     for j in range(rec_out.shape[0]):
                         buf_out[b, r, j] = out[rec_out[j]]
                 for j in range(rec_state.shape[0]):

@@ -303,7 +303,10 @@ def simplify(e: Expr) -> Expr:
         a, b = simplify(e.a), simplify(e.b)
         if isinstance(a, Num) and isinstance(b, Num):
             try:
-                return Num(float(_BIN_PY[e.op](a.value, b.value)))
+                r = _BIN_PY[e.op](a.value, b.value)
+                if isinstance(r, complex):
+                    return Bin(e.op, a, b)  # not a real number: left for evaluation (gives nan)
+                return Num(float(r))
             except (ZeroDivisionError, OverflowError, ValueError):
                 return Bin(e.op, a, b)
         if e.op == "+":
@@ -536,21 +539,23 @@ def evaluate(e: Expr, env: Mapping[str, object]):
                 return np.divide(a, b) if isinstance(a, np.ndarray) or isinstance(b, np.ndarray) else (
                     a / b if b != 0 else math.copysign(math.inf, a) if a != 0 else math.nan)
             if e.op == "**":
-                return np.power(a, b) if isinstance(a, np.ndarray) or isinstance(b, np.ndarray) else a ** b
+                return np.power(np.float64(a), b)  # real semantics: negative ** fractional -> nan
             if e.op == "%":
                 return np.mod(a, b)
     if isinstance(e, Un):
         a = evaluate(e.a, env)
         return -a if e.op == "-" else np.logical_not(a).astype(float)
+    # comparisons and boolean operators are numbers (1.0 / 0.0), as in the generated kernels
     if isinstance(e, Cmp):
         a, b = evaluate(e.a, env), evaluate(e.b, env)
         r = {"<": np.less, "<=": np.less_equal, ">": np.greater, ">=": np.greater_equal,
              "==": np.equal, "!=": np.not_equal}[e.op](a, b)
-        return r
+        return np.asarray(r, dtype=float) if isinstance(r, np.ndarray) and r.ndim else float(r)
     if isinstance(e, BoolOp):
         vals = [np.asarray(evaluate(a, env), dtype=bool) for a in e.args]
         f = np.logical_and if e.op == "and" else np.logical_or
-        return _reduce(f, vals)
+        r = np.asarray(_reduce(f, vals), dtype=float)
+        return r if r.ndim else float(r)
     if isinstance(e, IfElse):
         c = evaluate(e.cond, env)
         return np.where(c, evaluate(e.a, env), evaluate(e.b, env))
@@ -592,7 +597,15 @@ def _emit(e: Expr, sym: Callable[[str], str], call: Callable[[str, list], str], 
         return sym(e.name)
     if isinstance(e, Bin):
         p = _PREC[e.op]
+        if call is _py_call and e.op in ("*", "/") and isinstance(e.a, Call) and e.a.fn == "heaviside":
+            # heaviside(x) * y and heaviside(x) / y are gates: y is evaluated only where x >= 0
+            y = _emit(e.b, sym, call, 0)
+            rest = f"({y})" if e.op == "*" else f"(1.0 / ({y}))"
+            return f"({rest} if ({_emit(e.a.args[0], sym, call, 0)}) >= 0.0 else 0.0)"
         if e.op == "**":
+            if call is _py_call and isinstance(e.b, Num) and e.b.value in (2.0, 3.0, 4.0):
+                # small integer powers as multiplications (pow() is slow in the kernels)
+                return f"_pow{int(e.b.value)}({_emit(e.a, sym, call, 0)})"
             return wrap(f"{_emit(e.a, sym, call, p + 1)} ** {_emit(e.b, sym, call, p)}", p)
         return wrap(f"{_emit(e.a, sym, call, p)} {e.op} {_emit(e.b, sym, call, p + 1)}", p)
     if isinstance(e, Un):

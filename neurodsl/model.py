@@ -231,6 +231,8 @@ def build_model(name: str, models: dict, where: Callable[[tuple, str], Diagnosti
 
     for dn in parsed:
         visit(dn, ())
+    if any("cycle" in d.message for d in diags):
+        return None, diags  # dimensions of cyclic definitions cannot be inferred
 
     def check_symbols(e: Expr, path: tuple) -> bool:
         ok = True

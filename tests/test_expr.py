@@ -502,9 +502,6 @@ def test_random_trees_round_trip_numerically():
             assert got == pytest.approx(want, rel=1e-9, abs=1e-12), text
 
 
-@pytest.mark.xfail(strict=True, reason="expr.evaluate returns numpy booleans for comparisons: "
-                   "(a > 0) + (b > 0) evaluates to True (logical or) instead of 2, and -(a > 0) raises TypeError; "
-                   "the generated kernels (plain Python/numba bools) give 2 and -1")
 def test_comparisons_are_numbers_in_arithmetic():
     env = {"a": 1.0, "b": 1.0}
     assert float(evaluate(parse_expr("(a > 0) + (b > 0)"), env)) == 2.0
@@ -512,8 +509,6 @@ def test_comparisons_are_numbers_in_arithmetic():
     assert float(evaluate(parse_expr("(a > 0) - (b > 0)"), env)) == 0.0
 
 
-@pytest.mark.xfail(strict=True, reason="expr.simplify folds (-1.5) ** 0.5 with Python's ** (a complex number) "
-                   "and float() raises TypeError: a spec weight '(-2) ** 0.5' crashes load_network with a traceback")
 def test_constant_folding_of_complex_power_does_not_crash(tmp_path):
     from neurodsl.errors import SpecError
     from neurodsl.spec.resolve import load_network

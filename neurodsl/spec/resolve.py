@@ -13,6 +13,7 @@ values over the named variables, and where each item came from.  Reference check
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field
 from importlib import resources
@@ -171,6 +172,10 @@ class ResolvedNetwork:
         for name in _variable_order(self.variables):
             env[name] = float(overrides[name]) if name in overrides else float(
                 evaluate(self.variables[name].expr, env))
+            if not math.isfinite(env[name]):
+                v = self.variables[name]
+                msg = f"variable '{name}' evaluates to {env[name]} (not a finite number)"
+                raise SpecError(v.where.diag(self.sources, msg) if v.where else msg)
         return env
 
 
@@ -282,7 +287,8 @@ def _parse_value(raw: Any, where: Where, sources, c: Collector, allowed: set[str
             q = parse_quantity(raw)
             return Value(Num(q.value), q.dim)
         except UnitError as ue:
-            number_like = re.match(r"^\s*[-+]?(\d|\.\d)", raw) and not re.search(r"[*/+()]|\s-", raw.strip()[1:])
+            number_like = re.match(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s+[A-Za-zµ%]", raw) or (
+                re.match(r"^\s*[-+]?(\d|\.\d)", raw) and not re.search(r"[*/+()]|\s-", raw.strip()[1:]))
             if number_like:
                 c.add(where.diag(sources, str(ue)))
                 return None

@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from typing import Any, Literal, Optional, Union
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, StrictFloat, StrictInt, field_validator, model_validator
 
 __all__ = [
     "StrictModel", "StateVarSpec", "ParamSpec", "NeuronModelSpec", "VariableSpec",
@@ -23,9 +23,10 @@ __all__ = [
     "NetworkSpec", "SimulationSpec",
 ]
 
-Number = Union[int, float]
-QuantityLike = Union[int, float, str]
-ValueLike = Union[int, float, str]
+# strict: YAML booleans (true/false) are not numbers here
+Number = Union[StrictInt, StrictFloat]
+QuantityLike = Union[StrictInt, StrictFloat, str]
+ValueLike = Union[StrictInt, StrictFloat, str]
 
 
 class StrictModel(BaseModel):
