@@ -139,9 +139,11 @@ def build_mjcf(spec: BodySpec, *, free: bool = False, model_name: str | None = N
             kw["pos"] = _r(g.pos)
         torso.add("geom", **kw)
     torso.add("site", name="torso_imu", pos=[0, 0, 0], size=[0.005])
+    torso.add("light", name="spot", mode="trackcom", pos=[0, 0, 1.2], dir=[0, 0, -1],
+              diffuse=[0.5, 0.5, 0.5], cutoff=50, castshadow=True)
     torso.add("camera", name="track", mode="trackcom", pos=[0.0, -1.1, 0.30],
               xyaxes=[1, 0, 0, 0, 0.25, 1])
-    torso.add("camera", name="side", mode="fixed", pos=[0.0, -0.9, 0.05], xyaxes=[1, 0, 0, 0, 0, 1])
+    torso.add("camera", name="side", mode="fixed", pos=[-0.05, -0.85, 0.02], xyaxes=[1, 0, 0, 0, 0.2, 1])
 
     for leg in LEGS:
         lt, side = LEG_SIDES[leg]

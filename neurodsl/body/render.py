@@ -17,7 +17,7 @@ from typing import Callable
 
 import numpy as np
 
-__all__ = ["ensure_gl", "Recorder", "render_run", "snapshot"]
+__all__ = ["ensure_gl", "Recorder", "render_run", "snapshot", "leg_diagram"]
 
 
 def ensure_gl(default: str = "egl") -> str:
@@ -120,4 +120,52 @@ def snapshot(out: str | Path, *, body=None, task: str = "flat", settle: float = 
     rec.frame(cat.data)
     p = rec.write(out)
     rec.close()
+    return p
+
+
+def leg_diagram(out: str | Path, spec=None) -> Path:
+    """A labelled sagittal diagram of the fore and hind leg (segments, joints, muscle paths)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .builder import leg_geometry
+    from .spec import load_body
+
+    spec = spec if spec is not None else load_body()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 6.8))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for ax, lt in zip(axes, ("fore", "hind")):
+        geo = leg_geometry(spec, lt)
+        ls = spec.legs[lt]
+        for s in ls.segments:
+            (x0, z0), (x1, z1) = geo["ends"][s.name]
+            ax.plot([x0 * 1e3, x1 * 1e3], [z0 * 1e3, z1 * 1e3], color="0.55", lw=7,
+                    solid_capstyle="round", zorder=1)
+            ax.annotate(s.name, ((x0 + x1) * 500, (z0 + z1) * 500), xytext=(-38, 0),
+                        textcoords="offset points", color="0.35", fontsize=8)
+        for j, (x, z) in geo["joints"].items():
+            ax.plot(x * 1e3, z * 1e3, "o", color="k", ms=6, zorder=3)
+            ax.annotate(j, (x * 1e3, z * 1e3), xytext=(6, 4), textcoords="offset points",
+                        fontsize=9, weight="bold")
+        fx, fz = geo["foot"]
+        ax.add_patch(plt.Circle((fx * 1e3, fz * 1e3), ls.foot.radius * 1e3, color="0.3"))
+        for k, m in enumerate(ls.muscles):
+            pts = np.array([geo["sites"][s] for s in m.path]) * 1e3
+            c = colors[k % len(colors)]
+            ax.plot(pts[:, 0], pts[:, 1], "-", color=c, lw=2, zorder=2,
+                    label=f"{m.name}: " + ", ".join(f"{j} {a}" for j, a in m.acts.items()))
+            ax.plot(pts[:, 0], pts[:, 1], ".", color=c, ms=7, zorder=2)
+        ax.set_aspect("equal")
+        ax.set_title(f"{lt} leg (left side view, x forward), standing posture")
+        ax.set_xlabel("x (mm)")
+        ax.set_ylabel("z (mm), from the proximal joint")
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=1)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    p = Path(out)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
     return p

@@ -76,18 +76,20 @@ class CatArena(composer.Arena):
             r.option.integrator = physics.integrator
             r.option.gravity = [0, 0, -physics.gravity]
             r.option.iterations = physics.iterations
+        r.visual.map.znear = 0.002
+        r.visual.map.zfar = 30.0
         r.visual.headlight.ambient = [0.4, 0.4, 0.4]
         r.visual.headlight.diffuse = [0.6, 0.6, 0.6]
         r.asset.add("texture", name="grid", type="2d", builtin="checker", width=512, height=512,
                     rgb1=[0.78, 0.80, 0.82], rgb2=[0.62, 0.65, 0.68])
-        r.asset.add("material", name="grid", texture="grid", texrepeat=[8, 8], reflectance=0.05)
+        r.asset.add("material", name="grid", texture="grid", texrepeat=[40, 40], reflectance=0.0)
         r.asset.add("texture", name="sky", type="skybox", builtin="gradient",
                     rgb1=[0.55, 0.7, 0.9], rgb2=[1, 1, 1], width=256, height=256)
         self.floor = r.worldbody.add("geom", name="floor", type="plane", size=[20, 20, 0.1],
                                      material="grid", contype=WORLD_CONTYPE,
                                      conaffinity=WORLD_CONAFFINITY, friction=[1.0, 0.02, 0.002])
         r.worldbody.add("light", name="sun", pos=[0, 0, 3], dir=[0, 0, -1], directional=True,
-                        diffuse=[0.7, 0.7, 0.7])
+                        diffuse=[0.5, 0.5, 0.5], castshadow=False)
 
     def add_box(self, name, center, half, euler=None, rgba=(0.55, 0.5, 0.45, 1)):
         kw = dict(name=name, type="box", pos=[float(c) for c in center],

@@ -4,7 +4,10 @@ import json
 import numpy as np
 import pytest
 
+from neurodsl.body.spec import default_body_path
 from neurodsl.cli import main
+
+BODY = str(default_body_path())
 
 
 def test_render_frames(tmp_path):
@@ -29,7 +32,7 @@ def test_render_mp4(tmp_path):
 
 
 def test_cli_body_json(capsys):
-    assert _run(["body", "bodies/cat.yaml", "--json"]) == 0
+    assert _run(["body", BODY, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["total_mass_kg"] == pytest.approx(6.0, rel=0.01)
     assert len(out["muscles"]) == 12 and len(out["segments"]) == 6
@@ -46,10 +49,10 @@ def _run(argv):
 
 
 def test_cli_body_table_and_mjcf(tmp_path, capsys):
-    assert _run(["body", "bodies/cat.yaml"]) == 0
+    assert _run(["body", BODY]) == 0
     out = capsys.readouterr().out
     assert "6.0000 kg" in out and "GA" in out and "scapula" in out
-    assert _run(["body", "bodies/cat.yaml", "--mjcf", str(tmp_path / "cat.xml")]) == 0
+    assert _run(["body", BODY, "--mjcf", str(tmp_path / "cat.xml")]) == 0
     import mujoco
     m = mujoco.MjModel.from_xml_path(str(tmp_path / "cat.xml"))
     assert m.ntendon == 24 and m.nu == 24 and m.njnt == 13
@@ -66,6 +69,6 @@ def test_cli_spec_error_exit_2(tmp_path, capsys):
 
 def test_cli_render(tmp_path):
     out = tmp_path / "r.gif"
-    assert _run(["render", "bodies/cat.yaml", "--task", "step", "--duration", "0.1", "--out",
+    assert _run(["render", BODY, "--task", "step", "--duration", "0.1", "--out",
                  str(out), "--width", "128", "--height", "72", "-p", "height=0.02"]) == 0
     assert out.stat().st_size > 1000

@@ -108,3 +108,12 @@ def test_units_convert(spec):
     assert thigh.length == pytest.approx(0.0969)
     assert thigh.pitch == pytest.approx(math.radians(30))
     assert spec.physics.timestep_s == pytest.approx(0.001)
+
+
+def test_lambda_alias_and_defaults(tmp_path):
+    from neurodsl.body.spec import default_body_path
+    text = default_body_path().read_text().replace(
+        "F_max: 372 N,", "lambda: 1.5, F_max: 372 N,")
+    assert "lambda: 1.5" in text
+    s = load_body(_write(tmp_path, text))
+    assert s.muscle("LH.VA").lam == 1.5 and s.muscle("LH.GA").lam == 1.0
