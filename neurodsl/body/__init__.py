@@ -1,6 +1,6 @@
 """The body layer: a declarative MuJoCo cat with 24 Brown-type muscles, its sensors and tasks.
 
-Public entry points (see ``docs/body.md``):
+Public entry points (see ``docs/body.md``, ``docs/tasks.md``):
 
 * :func:`load_body` / :class:`BodySpec` — the declarative spec (``bodies/cat.yaml``);
 * :func:`build_mjcf` — MJCF via ``dm_control.mjcf``;
@@ -8,10 +8,43 @@ Public entry points (see ``docs/body.md``):
 * :class:`FastCat` — the fast closed-loop API for the neural coupling;
 * :func:`resolve_sensors` / :func:`sensor_names` — flat sensor names → indices;
 * :func:`make_task` / :func:`make_env` — dm_control ``composer`` tasks (suspended, flat, slope, step,
-  lateral_step, pendulum).
+  lateral_step, pendulum); :data:`TASKS`.
+
+Submodules load lazily, so ``import neurodsl.body`` (and the CLI) stay cheap.  Without a display,
+``MUJOCO_GL`` defaults to ``egl`` (headless rendering; see ``scripts/setup_headless.sh``).
 """
 
-from .spec import LEGS, BodySpec, default_body_path, load_body  # noqa: F401
-from .builder import build_mjcf, layout  # noqa: F401
+from __future__ import annotations
 
-__all__ = ["LEGS", "BodySpec", "load_body", "default_body_path", "build_mjcf", "layout"]
+import importlib
+import os
+
+if "MUJOCO_GL" not in os.environ and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+    os.environ["MUJOCO_GL"] = "egl"
+    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+
+_EXPORTS = {
+    "LEGS": "spec", "BodySpec": "spec", "load_body": "spec", "default_body_path": "spec",
+    "build_mjcf": "builder", "layout": "builder",
+    "MuscleModel": "muscles",
+    "FastCat": "fastloop", "CatCore": "fastloop",
+    "resolve_sensors": "sensors", "sensor_names": "sensors", "sensor_layout": "sensors",
+    "SensorLayout": "sensors",
+    "make_task": "tasks", "make_env": "tasks", "TASKS": "tasks", "CatTask": "tasks",
+    "render_run": "render", "snapshot": "render",
+}
+
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str):
+    mod = _EXPORTS.get(name)
+    if mod is None:
+        raise AttributeError(f"module 'neurodsl.body' has no attribute '{name}'")
+    value = getattr(importlib.import_module(f".{mod}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(list(globals()) + __all__)

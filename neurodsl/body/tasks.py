@@ -201,8 +201,7 @@ class CatTask(composer.Task):
 
     def action_spec(self, physics):
         n = len(self.spec.muscle_names())
-        return specs.BoundedArray((n,), np.float64, np.zeros(n), np.ones(n),
-                                  name="\t".join(self.spec.muscle_names()))
+        return specs.BoundedArray((n,), np.float64, np.zeros(n), np.ones(n), name="excitation")
 
     @property
     def task_observables(self):
@@ -260,7 +259,7 @@ class CatTask(composer.Task):
         return core.read_sensors(physics.data.ptr, np.empty(core.n_sensors))
 
     def get_reward(self, physics):
-        return float(physics.data.ptr.sensordata[self.core(physics).sensor_adr + 83])
+        return self.core(physics).vx(physics.data.ptr)
 
 
 def _free_joint(model) -> int:

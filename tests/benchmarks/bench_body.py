@@ -7,6 +7,7 @@ Both run in one process on the same standing cat (flat task, settled for 1 s und
 
 * bare      — ``mujoco.mj_step(m, d)`` once per step from Python, controls held constant;
 * bare-C    — ``mujoco.mj_step(m, d, N)`` (the loop in C; a lower bound for the bare cost);
+* muscles   — ``FastCat.set_excitation(u); FastCat.step()`` per step;
 * full      — ``FastCat.set_excitation(u); FastCat.step(); FastCat.read_sensors(out)`` per step:
               activation, 24 Brown muscles, ctrl, mj_step2 + mj_step1, warning check, 155 sensors.
 
@@ -40,7 +41,7 @@ def measure(n=N, repeats=REPEATS):
     mujoco.mj_copyData(state, m, d)
     u = np.full(24, 0.2)
     out = np.empty(cat.n_sensors)
-    res = {"bare": [], "bare_C": [], "full": []}
+    res = {"bare": [], "bare_C": [], "muscles": [], "full": []}
     for _ in range(repeats):
         mujoco.mj_copyData(d, m, state)
         step = mujoco.mj_step
@@ -54,6 +55,12 @@ def measure(n=N, repeats=REPEATS):
         res["bare_C"].append(n / (time.perf_counter() - t0))
         mujoco.mj_copyData(d, m, state)
         setx, stp, rd = cat.set_excitation, cat.step, cat.read_sensors
+        t0 = time.perf_counter()
+        for _ in range(n):
+            setx(u)
+            stp()
+        res["muscles"].append(n / (time.perf_counter() - t0))
+        mujoco.mj_copyData(d, m, state)
         t0 = time.perf_counter()
         for _ in range(n):
             setx(u)
@@ -72,6 +79,7 @@ def test_muscles_and_sensors_overhead():
     r = measure()
     print(f"\nbare mj_step (Python loop): {r['bare']:9.0f} steps/s")
     print(f"bare mj_step (C loop):      {r['bare_C']:9.0f} steps/s")
+    print(f"physics+muscles:            {r['muscles']:9.0f} steps/s")
     print(f"physics+muscles+sensors:    {r['full']:9.0f} steps/s")
     print(f"overhead vs bare: {r['overhead_pct']:.1f} %  (vs C loop: {r['overhead_vs_C_pct']:.1f} %)"
           f"; contacts {r['ncon']}")
