@@ -157,6 +157,7 @@ class ResolvedNetwork:
     monitors: list[Monitor]
     simulation: SimulationSpec
     instances: dict[str, str]  # instance -> circuit
+    motors: dict[str, tuple[str, Where]]  # population -> (muscle name, where written)
     sources: dict[str, SourceMap]
     files: list[str]
     metadata: dict[str, Any]
@@ -379,6 +380,7 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
     drive_where: dict[str, Where] = {}
     fb_raw: dict[str, FeedbackSpec] = {}
     fb_where: dict[str, Where] = {}
+    motor_raw: list[tuple[str, str, Where]] = []
     syn_raw: list[tuple[SynapseSpec, Where]] = []
     mon_raw: list[tuple[MonitorSpec, Where]] = []
     for doc, spec in fragments:
@@ -391,6 +393,7 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
         merge("feedback", fb_raw, fb_where, doc, spec.feedback)
         syn_raw += [(s, Where(doc.file, ("synapses", i))) for i, s in enumerate(spec.synapses)]
         mon_raw += [(m, Where(doc.file, ("monitors", i))) for i, m in enumerate(spec.monitors)]
+        motor_raw += [(p, m, Where(doc.file, ("motors", p))) for p, m in spec.motors.items()]
     if extra_models:
         model_specs.update(extra_models)
 
@@ -641,6 +644,9 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
         for fname, f in circ.feedback.items():
             add_feedback(prefix + fname, f, Where(cw.file, cw.path + ("feedback", fname)),
                          resolve_name, scope, binds, iname)
+        for pn, mus in circ.motors.items():
+            mw = Where(cw.file, cw.path + ("motors", pn))
+            motor_raw.append((resolve_name(pn, mw), _template(mus, binds, mw, sources, c), mw))
     for dn, tg in pending_targets.items():
         if dn in drives:
             drives[dn].targets.extend(tg)
@@ -653,12 +659,26 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
                 c.add(Where(w.file, w.path + ("every",)).diag(sources, "monitor interval must be positive"))
             monitors.append(Monitor(m.populations, list(m.variables), every or 1.0, w))
 
+    motors: dict[str, tuple[str, Where]] = {}
+    used_muscles: dict[str, str] = {}
+    for pop, mus, mw in motor_raw:
+        if pop not in populations:
+            c.add(mw.diag(sources, f"motor output from unknown population '{pop}'" + did_you_mean(pop, populations), key=True))
+            continue
+        if pop in motors:
+            c.add(mw.diag(sources, f"population '{pop}' already drives muscle '{motors[pop][0]}'", key=True))
+            continue
+        if mus in used_muscles:
+            c.add(mw.diag(sources, f"muscle '{mus}' is already driven by '{used_muscles[mus]}'"))
+            continue
+        motors[pop] = (mus, mw)
+        used_muscles[mus] = pop
     sim = main_spec.simulation or SimulationSpec()
     c.raise_if_errors()
     return ResolvedNetwork(
         name=main_spec.name or path.stem, description=main_spec.description or "", file=str(path),
         variables=variables, models=models, populations=populations, synapses=synapses,
-        drives=drives, feedback=feedback, monitors=monitors, simulation=sim, instances=inst_map,
+        drives=drives, feedback=feedback, monitors=monitors, simulation=sim, instances=inst_map, motors=motors,
         sources=sources, files=L.files, metadata=dict(main_spec.metadata), warnings=c.warnings,
     )
 

@@ -215,6 +215,8 @@ class CircuitSpec(StrictModel):
     synapses: list[SynapseSpec] = Field(default_factory=list)
     drives: dict[str, DriveSpec] = Field(default_factory=dict)
     feedback: dict[str, FeedbackSpec] = Field(default_factory=dict)
+    motors: dict[str, str] = Field(default_factory=dict,
+                                   description="population -> body muscle it excites (e.g. Mn1: '${leg}.IP')")
 
 
 class InstanceSpec(StrictModel):
@@ -248,6 +250,8 @@ class NetworkSpec(StrictModel):
     synapses: list[SynapseSpec] = Field(default_factory=list)
     drives: dict[str, DriveSpec] = Field(default_factory=dict)
     feedback: dict[str, FeedbackSpec] = Field(default_factory=dict)
+    motors: dict[str, str] = Field(default_factory=dict,
+                                   description="population -> body muscle it excites (motoneuron output = excitation)")
     monitors: list[MonitorSpec] = Field(default_factory=list)
     simulation: Optional[SimulationSpec] = None
     metadata: dict[str, Any] = Field(default_factory=dict, description="free-form (sources, notes)")

@@ -1,0 +1,280 @@
+# Habu, Uta & Fukuoka 2019: the 12-neuron two-level CPG per leg, four legs, coupled alpha/beta.
+#
+# Per leg (circuit `leg`): RG-E, RG-F (rhythm generation, NaP+K); PFsw, PFtd, PFst, PFlo (pattern
+# formation, one neuron per phase); Mn1-Mn6 (one per muscle): 12 neurons.  Interneurons: In-F, In-E
+# (the RG half-centre inhibits through them), In-sw, In-td, In-st, In-lo (each PF neuron inhibits
+# through its own interneuron, exactly the pattern of the paper's Discussion: PFlo -| PFst;
+# PFtd -| PFst; PFsw -| PFlo, PFst; PFst -| PFlo, PFsw, PFtd) and Inab-E (gates the Ia stretch
+# feedback onto the scapula/hip extensor motoneuron Mn2).
+#
+# Phase placement (shared reference habu_pf_phases.md): PFsw and PFst follow RG-F and RG-E; PFtd
+# and PFlo are also driven by RG-F and RG-E but through a slow membrane (C = C_slow), so they rise
+# late in each half-cycle and outlast it until PFst (resp. PFsw) inhibits them: swing -> touchdown
+# -> stance -> liftoff.
+#
+# Motoneurons -> muscles (bodies/cat.yaml): Mn1 proximal flexor (BRC / IP), Mn2 proximal extensor
+# (SVT / BFA), Mn3 middle extensor (SSP / VA), Mn4 distal flexor (BRA / TA), Mn5 and Mn6 the two
+# bi-articular muscles (BB, TRI / BFP, GA).
+#
+# Feedback (off in the suspended stage: w_Ia = w_load = 0): Ia of the proximal extensor, gated by
+# leg load, excites Inab-E -> Mn2 (paper eq. 11); leg load inhibits RG-F (paper eq. 13).
+neurodsl: 1
+name: habu2019_cat
+description: >-
+  Habu et al. (2019) four-leg two-level CPG (12 neurons per leg plus inhibitory interneurons and
+  Inab-E), with inter-CPG inhibition alpha (contralateral) and beta (ipsilateral), Ia and leg-load
+  feedback, for the 24-muscle cat of bodies/cat.yaml.
+
+variables:
+  # descending drive and its gains
+  d: {value: 2.05, min: 1.0, max: 3.0, description: tonic descending drive (paper d = 2.05)}
+  c_rgf: {value: 0.05, min: 0.0, max: 0.2}
+  c_rge: {value: 0.06, min: 0.0, max: 0.2}
+  c_pf: {value: 0.15, min: 0.0, max: 0.5}
+  # RG half-centre
+  tau_rg: {value: 300, min: 100, max: 800, description: RG tau_h max (ms)}
+  w_rg_in: {value: 0.41, min: 0.1, max: 1.0}
+  w_in_rg: {value: 2.2, min: 0.5, max: 4.0}
+  # inter-CPG inhibition (RG-F -> In-F -| RG-F of the neighbours)
+  alpha: {value: 0.3, min: 0.0, max: 2.0, description: contralateral}
+  beta: {value: 0.3, min: 0.0, max: 2.0, description: ipsilateral}
+  # PF part (RG -> PF, PF -> In, In -| PF, slow PF membrane)
+  pf_rg_sw: {value: 0.7, min: 0.1, max: 2.0}
+  pf_rg_td: {value: 0.5, min: 0.1, max: 2.0}
+  pf_rg_st: {value: 0.7, min: 0.1, max: 2.0}
+  pf_rg_lo: {value: 0.7, min: 0.1, max: 2.0}
+  pf_in: {value: 0.4, min: 0.1, max: 1.0}
+  pf_lo_st: {value: 1.5, min: 0.0, max: 6.0}
+  pf_td_st: {value: 1.0, min: 0.0, max: 6.0}
+  pf_sw_lo: {value: 3.0, min: 0.0, max: 6.0}
+  pf_sw_st: {value: 3.0, min: 0.0, max: 6.0}
+  pf_st_lo: {value: 0.6, min: 0.0, max: 6.0}
+  pf_st_sw: {value: 3.0, min: 0.0, max: 6.0}
+  pf_st_td: {value: 3.0, min: 0.0, max: 6.0}
+  pf_rgin: {value: 2.0, min: 0.0, max: 8.0, description: In-E -| PFsw and In-F -| PFst}
+  C_td: {value: 400, min: 20, max: 2000, description: "membrane capacitance of PFtd (pF): slow rise, late in swing"}
+  C_lo: {value: 600, min: 20, max: 2000, description: "membrane capacitance of PFlo (pF): slow rise, late in stance"}
+  g_nap_slow: {value: 0.0, min: 0.0, max: 3.0, description: NaP conductance of PFtd and PFlo (nS)}
+  c_pf_slow: {value: 0.0, min: 0.0, max: 0.5, description: drive gain of PFtd and PFlo}
+  # PF -> Mn synergies, fore and hind
+  f_sw1: 1.5
+  f_sw4: 1.5
+  f_td3: 1.5
+  f_td5: 1.2
+  f_td6: 1.2
+  f_st2: 1.5
+  f_st3: 1.2
+  f_st6: 1.0
+  f_lo2: 1.0
+  f_lo4: 1.2
+  f_lo5: 1.2
+  f_lo6: 1.0
+  h_sw1: 1.5
+  h_sw4: 1.5
+  h_td3: 1.5
+  h_td5: 1.2
+  h_td6: 1.2
+  h_st2: 1.5
+  h_st3: 1.2
+  h_st6: 1.0
+  h_lo2: 1.0
+  h_lo4: 1.2
+  h_lo5: 1.2
+  h_lo6: 1.0
+  # feedback
+  w_Ia: {value: 0.0, min: 0.0, max: 1.0, description: Ia -> Inab-E (0 in the suspended stage)}
+  w_inab: 0.8
+  w_pfst_inab: 0.3
+  w_load: {value: 0.0, min: 0.0, max: 5.0, description: leg load -| RG-F per body weight}
+  F_load_th: {value: 2.0, description: leg load above which Ia passes (N)}
+
+circuits:
+  leg:
+    parameters:
+      leg: LF
+      vf0: -50 mV
+      hf0: 0.5
+      ve0: -60 mV
+      he0: 0.7
+      m1: BRC
+      m2: SVT
+      m3: SSP
+      m4: BRA
+      m5: BB
+      m6: TRI
+      sw1: f_sw1
+      sw4: f_sw4
+      td3: f_td3
+      td5: f_td5
+      td6: f_td6
+      st2: f_st2
+      st3: f_st3
+      st6: f_st6
+      lo2: f_lo2
+      lo4: f_lo4
+      lo5: f_lo5
+      lo6: f_lo6
+    populations:
+      RG-F: {model: markin_rg, role: RG, parameters: {tau_h_max: tau_rg}, init: {V: vf0, h: hf0}}
+      RG-E: {model: markin_rg, role: RG, parameters: {tau_h_max: tau_rg}, init: {V: ve0, h: he0}}
+      In-F: {model: markin_interneuron, role: In}
+      In-E: {model: markin_interneuron, role: In}
+      PFsw: {model: markin_pf, role: PF}
+      PFtd: {model: markin_pf, role: PF, parameters: {C: C_td, g_NaP: g_nap_slow}}
+      PFst: {model: markin_pf, role: PF}
+      PFlo: {model: markin_pf, role: PF, parameters: {C: C_lo, g_NaP: g_nap_slow}}
+      In-sw: {model: markin_interneuron, role: In}
+      In-td: {model: markin_interneuron, role: In}
+      In-st: {model: markin_interneuron, role: In}
+      In-lo: {model: markin_interneuron, role: In}
+      Inab-E: {model: markin_interneuron, role: In}
+      Mn1: {model: markin_mn, role: Mn}
+      Mn2: {model: markin_mn, role: Mn}
+      Mn3: {model: markin_mn, role: Mn}
+      Mn4: {model: markin_mn, role: Mn}
+      Mn5: {model: markin_mn, role: Mn}
+      Mn6: {model: markin_mn, role: Mn}
+    synapses:
+      # RG half-centre through interneurons
+      - RG-F -> In-F: w_rg_in
+      - RG-E -> In-E: w_rg_in
+      - In-F -| RG-E: w_in_rg
+      - In-E -| RG-F: w_in_rg
+      # RG -> PF
+      - RG-F -> PFsw: pf_rg_sw
+      - RG-F -> PFtd: pf_rg_td
+      - RG-E -> PFst: pf_rg_st
+      - RG-E -> PFlo: pf_rg_lo
+      - In-E -| PFsw: pf_rgin
+      - In-F -| PFst: pf_rgin
+      # PF -> own interneuron, then the paper's inhibition pattern
+      - PFsw -> In-sw: pf_in
+      - PFtd -> In-td: pf_in
+      - PFst -> In-st: pf_in
+      - PFlo -> In-lo: pf_in
+      - In-lo -| PFst: pf_lo_st
+      - In-td -| PFst: pf_td_st
+      - In-sw -| PFlo: pf_sw_lo
+      - In-sw -| PFst: pf_sw_st
+      - In-st -| PFlo: pf_st_lo
+      - In-st -| PFsw: pf_st_sw
+      - In-st -| PFtd: pf_st_td
+      # PF -> Mn synergies
+      - PFsw -> Mn1: sw1
+      - PFsw -> Mn4: sw4
+      - PFtd -> Mn3: td3
+      - PFtd -> Mn5: td5
+      - PFtd -> Mn6: td6
+      - PFst -> Mn2: st2
+      - PFst -> Mn3: st3
+      - PFst -> Mn6: st6
+      - PFlo -> Mn2: lo2
+      - PFlo -> Mn4: lo4
+      - PFlo -> Mn5: lo5
+      - PFlo -> Mn6: lo6
+      # Ia gating interneuron onto the proximal extensor
+      - PFst -> Inab-E: w_pfst_inab
+      - Inab-E -> Mn2: w_inab
+    drives:
+      d:
+        targets: {RG-F: c_rgf, RG-E: c_rge, PFsw: c_pf, PFtd: c_pf_slow, PFst: c_pf, PFlo: c_pf_slow}
+    feedback:
+      Ia:
+        description: Ia of the proximal extensor (Prochazka form, normalised length), only while loaded (paper eq. 11)
+        inputs:
+          l: {sensor: "${leg}.${m2}.lnorm"}
+          v: {sensor: "${leg}.${m2}.velocity", unit: m/s}
+          load: {sensor: "${leg}.foot.load", unit: N}
+        parameters: {k_v: 6.2, k_d: 2.0, l_th: 0.88, L0: 0.06 m, F_th: F_load_th}
+        transform: "max(0, k_v * sign(v) * abs(v / L0 * 1000) ** 0.6 / 100 + k_d * max(l - l_th, 0)) * heaviside(load - F_th)"
+        targets: {Inab-E: w_Ia}
+      load:
+        description: leg load inhibits RG-F, normalised by body weight (paper eq. 13)
+        inputs:
+          load: {sensor: "${leg}.foot.load", unit: N}
+        parameters: {W: 58.84 N}
+        transform: "max(load, 0) / W"
+        targets: {RG-F: w_load}
+        type: inhibitory
+    motors:
+      Mn1: "${leg}.${m1}"
+      Mn2: "${leg}.${m2}"
+      Mn3: "${leg}.${m3}"
+      Mn4: "${leg}.${m4}"
+      Mn5: "${leg}.${m5}"
+      Mn6: "${leg}.${m6}"
+
+instances:
+  LF:
+    circuit: leg
+    parameters: {leg: LF}
+  RF:
+    circuit: leg
+    parameters: {leg: RF, vf0: -60 mV, hf0: 0.7, ve0: -50 mV, he0: 0.5}
+  LH:
+    circuit: leg
+    parameters:
+      leg: LH
+      vf0: -60 mV
+      hf0: 0.7
+      ve0: -50 mV
+      he0: 0.5
+      m1: IP
+      m2: BFA
+      m3: VA
+      m4: TA
+      m5: BFP
+      m6: GA
+      sw1: h_sw1
+      sw4: h_sw4
+      td3: h_td3
+      td5: h_td5
+      td6: h_td6
+      st2: h_st2
+      st3: h_st3
+      st6: h_st6
+      lo2: h_lo2
+      lo4: h_lo4
+      lo5: h_lo5
+      lo6: h_lo6
+  RH:
+    circuit: leg
+    parameters:
+      leg: RH
+      m1: IP
+      m2: BFA
+      m3: VA
+      m4: TA
+      m5: BFP
+      m6: GA
+      sw1: h_sw1
+      sw4: h_sw4
+      td3: h_td3
+      td5: h_td5
+      td6: h_td6
+      st2: h_st2
+      st3: h_st3
+      st6: h_st6
+      lo2: h_lo2
+      lo4: h_lo4
+      lo5: h_lo5
+      lo6: h_lo6
+
+drives:
+  d: {signal: d}
+
+synapses:
+  # inter-CPG inhibition (paper Fig. 6): contralateral alpha, ipsilateral beta
+  - {source: LF.In-F, target: RF.RG-F, weight: alpha, type: inhibitory}
+  - {source: RF.In-F, target: LF.RG-F, weight: alpha, type: inhibitory}
+  - {source: LH.In-F, target: RH.RG-F, weight: alpha, type: inhibitory}
+  - {source: RH.In-F, target: LH.RG-F, weight: alpha, type: inhibitory}
+  - {source: LF.In-F, target: LH.RG-F, weight: beta, type: inhibitory}
+  - {source: LH.In-F, target: LF.RG-F, weight: beta, type: inhibitory}
+  - {source: RF.In-F, target: RH.RG-F, weight: beta, type: inhibitory}
+  - {source: RH.In-F, target: RF.RG-F, weight: beta, type: inhibitory}
+
+monitors:
+  - {populations: all, variables: [V], every: 1 ms}
+
+simulation: {duration: 10 s, dt: 1 ms, method: exp_midpoint, substeps: 4}
