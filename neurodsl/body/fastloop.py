@@ -165,26 +165,51 @@ class CatCore:
     def vx(self, data: mujoco.MjData) -> float:
         return float(data.sensordata[self._vx])
 
-    def check(self, data: mujoco.MjData) -> None:
-        """Raise :class:`NumericError` on a new MuJoCo warning or a non-finite state."""
+    def check(self, data: mujoco.MjData, since: float | None = None) -> None:
+        """Raise :class:`NumericError` on a new MuJoCo warning or a non-finite state or force.
+
+        ``since``: simulated time (s) of the previous check, to report the interval."""
         total = int(self._warnings.sum())
-        if total != self._warn_total:
-            self._warn_total = total
-            w = self._warnings
-            names = [_WARN_NAMES[i] for i in range(len(_WARN_NAMES)) if w[i]]
-            var = names[0] if names else "mujoco"
-            bad = ""
-            wi = data.warning[_WARN_NAMES.index(var)] if var in _WARN_NAMES else None
-            if wi is not None and var in ("mjWARN_BADQACC", "mjWARN_BADQVEL", "mjWARN_BADQPOS"):
-                bad = f" at dof {wi.lastinfo}"
-            raise NumericError(f"MuJoCo warning {var}{bad} at t = {data.time * 1e3:.1f} ms "
-                               f"(the simulation became unstable)", time_ms=data.time * 1e3,
-                               variable=var)
-        if not np.isfinite(self.muscles.force).all():
-            bad = [n for n, f in zip(self.muscles.names, self.muscles.force) if not math.isfinite(f)]
-            var = f"{bad[0]}.force" if bad else "force"
-            raise NumericError(f"non-finite {var} at t = {data.time * 1e3:.1f} ms",
-                               time_ms=data.time * 1e3, variable=var)
+        bad_force = not np.isfinite(self.muscles.force).all()
+        if total == self._warn_total and not bad_force:
+            return
+        self._warn_total = total
+        when = (f"between t = {since * 1e3:.1f} and {data.time * 1e3:.1f} ms" if since is not None
+                and since < data.time - 1e-12 else f"at t = {data.time * 1e3:.1f} ms")
+        var = self._bad_variable(data)
+        names = [n for i, n in enumerate(_WARN_NAMES) if self._warnings[i]]
+        what = f"MuJoCo warning {', '.join(names)}" if names else "non-finite muscle force"
+        raise NumericError(f"{what} {when}: {var} is not finite or the simulation became unstable",
+                           time_ms=data.time * 1e3, variable=var)
+
+    def _joint_of(self, index: int, adr: np.ndarray, kind: str) -> str:
+        j = int(np.searchsorted(adr, index, side="right") - 1)
+        if self.model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
+            return f"torso (free joint, component {index - int(adr[j])})"
+        name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_JOINT, j) or f"joint {j}"
+        return name.replace("cat/", "").replace("_", ".", 1) + f".{kind}"
+
+    def _bad_variable(self, data: mujoco.MjData) -> str:
+        """The quantity MuJoCo flagged first (from its warning info), else the first non-finite one."""
+        m, w = self.model, data.warning
+        flagged = {n: i for i, n in enumerate(_WARN_NAMES) if self._warnings[i]}
+        if "mjWARN_BADQPOS" in flagged:
+            return self._joint_of(w[flagged["mjWARN_BADQPOS"]].lastinfo, m.jnt_qposadr, "angle")
+        for n in ("mjWARN_BADQVEL", "mjWARN_BADQACC"):
+            if n in flagged:
+                kind = "velocity" if n.endswith("QVEL") else "acceleration"
+                return self._joint_of(w[flagged[n]].lastinfo, m.jnt_dofadr, kind)
+        if "mjWARN_BADCTRL" in flagged:
+            a = w[flagged["mjWARN_BADCTRL"]].lastinfo - self.act0
+            if 0 <= a < self.nm:
+                return f"{self.muscles.names[a]}.force"
+        for n, f in zip(self.muscles.names, self.muscles.force):
+            if not math.isfinite(f):
+                return f"{n}.force"
+        if flagged:
+            n = next(iter(flagged))
+            return f"{n} (index {w[flagged[n]].lastinfo})"
+        return "state"
 
 
 class FastCat:
@@ -203,6 +228,8 @@ class FastCat:
         self.task = make_task(task, self.spec, **task_params)
         root = self.task.root_entity.mjcf_model
         self.model = mujoco.MjModel.from_xml_string(root.to_xml_string(), root.get_assets())
+        # keep a diverged state for the error report instead of MuJoCo's silent reset to qpos0
+        self.model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
         self.data = mujoco.MjData(self.model)
         self.core = CatCore(self.spec, self.model, release_time=self.task.release_time)
         self.muscles = self.core.muscles
@@ -290,8 +317,8 @@ class FastCat:
             s1(m, d)
         self._since_check += n
         if self._since_check >= self.check_every:
+            self.core.check(d, d.time - self._since_check * m.opt.timestep)
             self._since_check = 0
-            self.core.check(d)
 
     def read_sensors(self, out: np.ndarray | None = None) -> np.ndarray:
         """Fill ``out`` (length :attr:`n_sensors`) with the flat sensor vector; returns it."""

@@ -50,6 +50,9 @@ TASK_DEFAULTS: dict[str, dict[str, Any]] = {
 }
 TASKS = tuple(TASK_DEFAULTS)
 STRING_LENGTH = 0.5
+#: world geoms' friction; MuJoCo takes the larger of the two geoms', so the feet's own friction
+#: (0.9 in the cat spec) is what a foot contact gets
+WORLD_FRICTION = [0.5, 0.005, 0.0001]
 
 
 class CatEntity(composer.Entity):
@@ -87,14 +90,14 @@ class CatArena(composer.Arena):
                     rgb1=[0.55, 0.7, 0.9], rgb2=[1, 1, 1], width=256, height=256)
         self.floor = r.worldbody.add("geom", name="floor", type="plane", size=[20, 20, 0.1],
                                      material="grid", contype=WORLD_CONTYPE,
-                                     conaffinity=WORLD_CONAFFINITY, friction=[1.0, 0.02, 0.002])
+                                     conaffinity=WORLD_CONAFFINITY, friction=WORLD_FRICTION)
         r.worldbody.add("light", name="sun", pos=[0, 0, 3], dir=[0, 0, -1], directional=True,
                         diffuse=[0.5, 0.5, 0.5], castshadow=False)
 
     def add_box(self, name, center, half, euler=None, rgba=(0.55, 0.5, 0.45, 1)):
         kw = dict(name=name, type="box", pos=[float(c) for c in center],
                   size=[float(h) for h in half], rgba=rgba, contype=WORLD_CONTYPE,
-                  conaffinity=WORLD_CONAFFINITY, friction=[1.0, 0.02, 0.002])
+                  conaffinity=WORLD_CONAFFINITY, friction=WORLD_FRICTION)
         if euler is not None:
             kw["euler"] = [float(e) for e in euler]
         return self._mjcf_root.worldbody.add("geom", **kw)

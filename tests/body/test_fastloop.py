@@ -76,3 +76,22 @@ def test_same_trajectory_as_composer(task):
         assert np.array_equal(phys.data.qpos, cat.data.qpos), k
     assert np.array_equal(ts.observation["sensors"], cat.read_sensors(s))
     assert ts.reward == pytest.approx(s[cat.sensor_index(["torso.vx"])][0])
+
+
+def test_numeric_error_names_the_variable():
+    cat = FastCat()
+    cat.step(10)
+    cat.data.qvel[13] = np.inf          # LH knee
+    with pytest.raises(NumericError) as e:
+        cat.step(3)
+    assert "between t = 10.0 and 13.0 ms" in str(e.value)
+    assert e.value.variable and e.value.time_ms == pytest.approx(13.0)
+
+
+def test_numeric_error_bad_muscle_parameter():
+    cat = FastCat()
+    cat.step(10)
+    cat.muscles.F_max[3] = np.nan        # LF.BRA
+    with pytest.raises(NumericError) as e:
+        cat.step()
+    assert e.value.variable == "LF.BRA.force"
