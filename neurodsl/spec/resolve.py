@@ -162,6 +162,8 @@ class ResolvedNetwork:
     files: list[str]
     metadata: dict[str, Any]
     warnings: list[Diagnostic] = field(default_factory=list)
+    body_spec: Optional[str] = None  # body file named by the spec (resolved path)
+    body_params: list[tuple[str, str, Expr, Where]] = field(default_factory=list)  # pattern, param, value
 
     def variable_values(self, overrides: dict[str, float] | None = None) -> dict[str, float]:
         """Numeric value of every named variable (in dependency order), with ``overrides``."""
@@ -673,12 +675,25 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
             continue
         motors[pop] = (mus, mw)
         used_muscles[mus] = pop
+    body_spec, body_params = None, []
+    for doc, spec in fragments:
+        if spec.body is None:
+            continue
+        if spec.body.spec:
+            body_spec = str((Path(doc.file).parent / spec.body.spec))
+        for pat, params in spec.body.muscles.items():
+            for pn, pv in params.items():
+                bw = Where(doc.file, ("body", "muscles", pat, pn))
+                v = _parse_value(pv, bw, sources, c, var_names, None, f"muscle parameter '{pn}'")
+                if v is not None:
+                    body_params.append((pat, pn, v.expr, bw))
     sim = main_spec.simulation or SimulationSpec()
     c.raise_if_errors()
     return ResolvedNetwork(
         name=main_spec.name or path.stem, description=main_spec.description or "", file=str(path),
         variables=variables, models=models, populations=populations, synapses=synapses,
         drives=drives, feedback=feedback, monitors=monitors, simulation=sim, instances=inst_map, motors=motors,
+        body_spec=body_spec, body_params=body_params,
         sources=sources, files=L.files, metadata=dict(main_spec.metadata), warnings=c.warnings,
     )
 

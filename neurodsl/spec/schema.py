@@ -225,6 +225,18 @@ class InstanceSpec(StrictModel):
     parameters: dict[str, ValueLike] = Field(default_factory=dict)
 
 
+class BodyBindingSpec(StrictModel):
+    """The body a network runs on, and muscle parameters set from named variables.
+
+    ``muscles`` maps a muscle name or a shell pattern over the body's flat muscle names
+    (``"*"``, ``"*.IP"``, ``"LH.*"``) to parameter values (numbers or expressions of variables);
+    later entries override earlier ones.  Parameters: F_max (N), k_stiff, l_eq, lambda.
+    """
+
+    spec: Optional[str] = Field(None, description="body spec file, relative to this file (default: bodies/cat.yaml)")
+    muscles: dict[str, dict[Literal["F_max", "k_stiff", "l_eq", "lambda"], ValueLike]] = Field(default_factory=dict)
+
+
 class SimulationSpec(StrictModel):
     """Defaults for ``neurodsl simulate``."""
 
@@ -253,6 +265,7 @@ class NetworkSpec(StrictModel):
     motors: dict[str, str] = Field(default_factory=dict,
                                    description="population -> body muscle it excites (motoneuron output = excitation)")
     monitors: list[MonitorSpec] = Field(default_factory=list)
+    body: Optional[BodyBindingSpec] = None
     simulation: Optional[SimulationSpec] = None
     metadata: dict[str, Any] = Field(default_factory=dict, description="free-form (sources, notes)")
 

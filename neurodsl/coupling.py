@@ -1,0 +1,314 @@
+"""Network ↔ muscles ↔ physics in lock-step: the closed loop (hot path of every GA evaluation).
+
+One physics step of ``dt`` (1 ms) does, in this order::
+
+    ext  ← sensors (scaled to canonical units, delayed per pathway)        # body → network
+    y    ← network advanced by ``substeps`` integrator steps of dt/substeps
+    u    ← outputs of the motoneuron populations named in the spec's ``motors``
+    body ← set_excitation(u); one physics step                             # network → body
+
+Feedback inputs bind by name to the body's sensors (``LH.BFA.lnorm``, ``LH.foot.load``...); a
+misspelt name is reported at the spec's file and line.  Delays declared on a pathway are ring
+buffers of whole physics steps.  The neural/physics step ratio must be a whole number ≥ 1.
+"""
+
+from __future__ import annotations
+
+import time as _time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+from .compile import METHODS, CompiledNetwork, compile_network
+from .errors import Diagnostic, NumericError, SpecError, did_you_mean
+from .spec.resolve import ResolvedNetwork, load_network
+
+__all__ = ["ClosedLoop", "LoopResult"]
+
+
+@dataclass
+class LoopResult:
+    """Traces of a closed-loop run (time in s)."""
+
+    t: np.ndarray
+    names: list[str]  # populations
+    outputs: np.ndarray  # (T, N) float32
+    sensor_names: list[str]
+    sensors: np.ndarray  # (T, S) float32
+    meta: dict = field(default_factory=dict)
+
+    def sensor(self, name: str) -> np.ndarray:
+        if name not in self.sensor_names:
+            raise KeyError(f"no sensor '{name}'" + did_you_mean(name, self.sensor_names))
+        return self.sensors[:, self.sensor_names.index(name)]
+
+    def output(self, pop: str) -> np.ndarray:
+        if pop not in self.names:
+            raise KeyError(f"no population '{pop}'" + did_you_mean(pop, self.names))
+        return self.outputs[:, self.names.index(pop)]
+
+    def save(self, out_dir: str | Path) -> Path:
+        from .simulate import _write_json
+
+        d = Path(out_dir)
+        d.mkdir(parents=True, exist_ok=True)
+        tmp = d / "traces.tmp.npz"
+        np.savez_compressed(tmp, t=self.t * 1000.0, outputs=self.outputs, names=np.array(self.names),
+                            states=np.zeros((len(self.t), 0)), state_labels=np.array([], dtype=str),
+                            sensors=self.sensors, sensor_names=np.array(self.sensor_names))
+        tmp.replace(d / "traces.npz")
+        _write_json(d / "run.json", self.meta)
+        return d
+
+    @classmethod
+    def load(cls, out_dir: str | Path) -> "LoopResult":
+        import json
+
+        d = Path(out_dir)
+        with np.load(d / "traces.npz") as z:
+            if "sensors" not in z.files:
+                raise SpecError(f"{d}: not a closed-loop run (no sensor traces)")
+            r = cls(z["t"] / 1000.0, [str(x) for x in z["names"]], z["outputs"],
+                    [str(x) for x in z["sensor_names"]], z["sensors"])
+        r.meta = json.loads((d / "run.json").read_text()) if (d / "run.json").exists() else {}
+        return r
+
+
+class ClosedLoop:
+    """A compiled network bound to a body in a task.
+
+    ``ClosedLoop(network, task="suspended", body=None, method="rk4", substeps=1, variables=None,
+    **task_params)``.  ``network`` is a path, a :class:`ResolvedNetwork` or a
+    :class:`CompiledNetwork`; ``body`` a body spec path (default ``bodies/cat.yaml``).
+    """
+
+    def __init__(self, network: Any, task: str = "suspended", body: Any = None, method: str = "rk4",
+                 substeps: int = 1, variables: Mapping[str, float] | None = None, neural_dt_ms: float | None = None,
+                 **task_params):
+        from .body.fastloop import FastCat
+
+        if isinstance(network, CompiledNetwork):
+            self.cn = network
+            if variables:
+                self.cn.set_variables(variables)
+        else:
+            net = network if isinstance(network, ResolvedNetwork) else load_network(network)
+            self.cn = compile_network(net, variables)
+        net = self.cn.net
+        if self.cn.batch != 1:
+            raise SpecError("the closed loop runs one parameter set at a time (batch of 1)")
+        if method not in METHODS:
+            raise SpecError(f"unknown method '{method}'" + did_you_mean(method, METHODS))
+        self.method = METHODS[method]
+        self.method_name = method
+        if body is None and net.body_spec:
+            body = net.body_spec
+        self.cat = FastCat(body, task, **task_params)
+        self._body_rows = self._bind_body_params()
+        self.task_name = task
+        self.task_params = dict(task_params)
+        self.dt_ms = self.cat.dt * 1000.0
+        if neural_dt_ms is not None:
+            ratio = self.dt_ms / float(neural_dt_ms)
+            if ratio < 1 - 1e-9 or abs(ratio - round(ratio)) > 1e-6:
+                raise SpecError(f"neural step {neural_dt_ms} ms does not divide the physics step {self.dt_ms} ms "
+                                "into a whole number of substeps")
+            substeps = int(round(ratio))
+        if substeps < 1:
+            raise SpecError("substeps must be ≥ 1")
+        self.substeps = int(substeps)
+        self.h = self.dt_ms / self.substeps
+
+        # ---- motors: population -> muscle (flat body order)
+        diags: list[Diagnostic] = []
+        muscles = self.cat.muscle_names
+        self.mn_index = np.full(len(muscles), -1, dtype=np.int64)
+        for pop, (mus, where) in net.motors.items():
+            if mus not in muscles:
+                diags.append(where.diag(net.sources, f"body has no muscle '{mus}'" + did_you_mean(mus, muscles)))
+                continue
+            self.mn_index[muscles.index(mus)] = self.cn.index[pop]
+        self.undriven = [m for m, k in zip(muscles, self.mn_index) if k < 0]
+        # ---- sensors: one ext column per (sensor, scale, delay)
+        cols: list[tuple[str, float, int]] = []
+        wheres: list[Diagnostic] = []
+        col_of_sensor: dict[str, int] = {}
+        for f in net.feedback.values():
+            delay_steps = int(round(f.delay_ms / self.dt_ms))
+            for inp in f.inputs:
+                if inp.kind != "sensor":
+                    continue
+                key = (inp.sensor, inp.scale, delay_steps)
+                if key not in cols:
+                    cols.append(key)
+                    wheres.append(inp.where.diag(net.sources, "") if inp.where else Diagnostic(""))
+        # the compiled network has one ext slot per sensor name; a sensor used with two different
+        # scales or delays is ambiguous there
+        for s_name in self.cn.sensors:
+            uses = [c for c in cols if c[0] == s_name]
+            if len({(c[1], c[2]) for c in uses}) > 1:
+                diags.append(Diagnostic(f"sensor '{s_name}' is read with different units or delays by "
+                                        "different pathways; use one unit and delay per sensor"))
+        if diags:
+            raise SpecError(diags)
+        names = list(self.cn.sensors)
+        w_by_name = {c[0]: w for c, w in zip(cols, wheres)}
+        self.sensor_idx = self.cat.sensor_index(names, [w_by_name.get(n) for n in names]) if names else np.zeros(0, dtype=np.intp)
+        spec_by_name = {c[0]: c for c in cols}
+        self.scale = np.array([spec_by_name[n][1] for n in names], dtype=float)
+        self.delay = np.array([spec_by_name[n][2] for n in names], dtype=np.int64)
+        self.max_delay = int(self.delay.max()) if len(self.delay) else 0
+        self._buf = np.zeros((self.max_delay + 1, max(1, len(names))))
+        self._sens = np.empty(self.cat.n_sensors)
+        self.ext = self.cn.zero_external()
+        self.work = self.cn.make_work()
+        self.status = np.full(1, -1, dtype=np.int64)
+        self.out = np.empty(self.cn.n_neurons)
+        self.u = np.zeros(len(muscles))
+        self.reset()
+
+    # ------------------------------------------------------------------------------ parameters
+    _ROWS = {"F_max": 0, "k_stiff": 2, "l_eq": 3, "lambda": 4}
+
+    def _bind_body_params(self) -> list[tuple[np.ndarray, int, Any]]:
+        """Resolve the spec's ``body.muscles`` patterns to muscle indices (errors located)."""
+        import fnmatch
+
+        net = self.cn.net
+        names = self.cat.muscle_names
+        self._P0 = self.cat.muscles.P.copy()
+        rows, diags = [], []
+        for pat, param, expr, where in net.body_params:
+            idx = np.array([i for i, n in enumerate(names) if fnmatch.fnmatchcase(n, pat)], dtype=np.int64)
+            if idx.size == 0:
+                diags.append(where.diag(net.sources, f"no muscle of the body matches '{pat}'"
+                                        + did_you_mean(pat, names + sorted({n.split('.', 1)[-1] for n in names}))
+                                        + " (patterns match flat names such as 'LH.IP'; use '*.IP' for all legs)"))
+                continue
+            rows.append((idx, self._ROWS[param], expr))
+        if diags:
+            raise SpecError(diags)
+        self._apply_body_params(rows)
+        return rows
+
+    def _apply_body_params(self, rows=None) -> None:
+        from .expr import evaluate
+
+        rows = self._body_rows if rows is None else rows
+        P = self.cat.muscles.P
+        P[:] = self._P0
+        env = self.cn.variables[0]
+        for idx, row, expr in rows:
+            P[row, idx] = float(evaluate(expr, env))  # in place: the muscle kernel reads this array
+
+    def set_variables(self, values: Mapping[str, float] | None) -> None:
+        """New values of named variables for network and body (no recompilation)."""
+        self.cn.set_variables(values or {})
+        self._apply_body_params()
+
+    # ------------------------------------------------------------------------------ running
+    def reset(self, seed: int | None = None, posture: Mapping[str, float] | None = None, noise: float = 0.0,
+              neural_noise_mV: float = 0.0) -> None:
+        """Back to t = 0: body at the task's start (optionally perturbed), network at its initial state."""
+        self.cat.reset(seed=seed, posture=dict(posture) if posture else None, noise=noise)
+        self.Y = self.cn.initial_state()
+        if neural_noise_mV:
+            rng = np.random.default_rng(None if seed is None else seed + 1)
+            for i, name in enumerate(self.cn.state_names):
+                if name.endswith(".V"):
+                    self.Y[0, i] += rng.normal(0.0, neural_noise_mV)
+        self.t_ms = 0.0
+        self._buf[:] = 0.0
+        self._k = 0
+        self.cat.read_sensors(self._sens)
+
+    def step(self, n: int = 1) -> None:
+        """``n`` lock-step physics steps."""
+        cat, cn, ext, idx, scale = self.cat, self.cn, self.ext, self.sensor_idx, self.scale
+        adv = cn.kernels.advance
+        outs = cn.kernels.outputs_member
+        tup = cn.net_tuple
+        has_sensors = idx.size > 0
+        delayed = self.max_delay > 0
+        mn = self.mn_index
+        driven = mn >= 0
+        for _ in range(n):
+            if has_sensors:
+                cat.read_sensors(self._sens)
+                vals = self._sens[idx] * scale
+                if delayed:
+                    self._buf[self._k % (self.max_delay + 1)] = vals
+                    lag = (self._k - self.delay) % (self.max_delay + 1)
+                    ext[0, : len(vals)] = self._buf[lag, np.arange(len(vals))]
+                else:
+                    ext[0, : len(vals)] = vals
+            if adv(self.Y, self.t_ms, self.h, self.substeps, self.method, tup, ext, self.work, self.status):
+                i = int(self.status[0])
+                raise NumericError(f"network state '{cn.state_names[i]}' became non-finite at t = "
+                                   f"{self.t_ms / 1000:.3f} s", time_ms=self.t_ms, variable=cn.state_names[i])
+            self.t_ms += self.dt_ms
+            outs(self.t_ms, self.Y[0], 0, tup, self.out)
+            self.u[driven] = self.out[mn[driven]]
+            cat.set_excitation(self.u)
+            cat.step()
+            self._k += 1
+
+    def run(self, duration_s: float, record_every: int = 1, progress: bool = False,
+            stop_on_fall: bool = False, fall_height: float | None = None) -> LoopResult:
+        """Run ``duration_s`` seconds from the current state; record every ``record_every`` steps."""
+        nsteps = int(round(duration_s * 1000.0 / self.dt_ms))
+        nrec = nsteps // record_every + 1
+        pops = list(self.cn.net.populations)
+        pop_idx = np.array([self.cn.index[p] for p in pops], dtype=np.int64)
+        outs = np.zeros((nrec, len(pops)), dtype=np.float32)
+        sens = np.zeros((nrec, self.cat.n_sensors), dtype=np.float32)
+        ts = np.zeros(nrec)
+        self.cat.read_sensors(self._sens)
+        self.cn.kernels.outputs_member(self.t_ms, self.Y[0], 0, self.cn.net_tuple, self.out)
+        outs[0], sens[0], ts[0] = self.out[pop_idx], self._sens, self.t_ms / 1000.0
+        r = 1
+        wall0 = _time.perf_counter()
+        bar = None
+        if progress:
+            from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+            bar = Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.fields[t]:.1f} s"),
+                           TimeRemainingColumn(), transient=True)
+            bar.start()
+            task_id = bar.add_task(f"{self.task_name}", total=nsteps, t=0.0)
+        z_idx = self.cat.sensor_names.index("torso.z")
+        fallen = False
+        try:
+            done = 0
+            while done < nsteps:
+                k = min(record_every, nsteps - done)
+                self.step(k)
+                done += k
+                if done % record_every == 0 and r < nrec:
+                    self.cat.read_sensors(self._sens)
+                    outs[r], sens[r], ts[r] = self.out[pop_idx], self._sens, self.t_ms / 1000.0
+                    r += 1
+                    if stop_on_fall and fall_height is not None and self._sens[z_idx] < fall_height:
+                        fallen = True
+                        break
+                if bar is not None and done % 200 < record_every:
+                    bar.update(task_id, completed=done, t=self.t_ms / 1000.0)
+        finally:
+            if bar is not None:
+                bar.stop()
+        wall = _time.perf_counter() - wall0
+        from .simulate import package_versions, resolved_spec
+
+        meta = {
+            "kind": "closed_loop", "spec": str(self.cn.net.file), "network": self.cn.net.name,
+            "task": self.task_name, "task_params": self.task_params, "body": str(self.cat.spec.name),
+            "duration_s": done * self.dt_ms / 1000.0, "physics_dt_ms": self.dt_ms, "method": self.method_name,
+            "substeps": self.substeps, "wall_time_s": wall,
+            "real_time_factor": (done * self.dt_ms / 1000.0) / wall if wall > 0 else None,
+            "stopped_on_fall": fallen, "variables": self.cn.variables[0], "undriven_muscles": self.undriven,
+            "resolved_spec": resolved_spec(self.cn.net, self.cn.variables[0]), "versions": package_versions(),
+            "created": _time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+        }
+        return LoopResult(ts[:r], pops, outs[:r], list(self.cat.sensor_names), sens[:r], meta)
