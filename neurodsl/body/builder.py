@@ -111,8 +111,8 @@ def build_mjcf(spec: BodySpec, *, free: bool = False, model_name: str | None = N
     root.option.integrator = ph.integrator
     root.option.gravity = [0, 0, -ph.gravity]
     root.option.iterations = ph.iterations
-    root.visual.__getattr__("global").offwidth = 1280
-    root.visual.__getattr__("global").offheight = 720
+    vis_global = getattr(root.visual, "global")  # 'global' is a Python keyword
+    vis_global.offwidth, vis_global.offheight = 1280, 720
 
     d = root.default
     d.geom.contype = CAT_CONTYPE

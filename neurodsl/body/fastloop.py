@@ -34,7 +34,7 @@ import math
 import mujoco
 import numpy as np
 
-from ..errors import NumericError
+from ..errors import NumericError, SpecError, did_you_mean
 from .muscles import HAVE_NUMBA, MuscleModel
 from .sensors import SensorLayout, Where, sensor_layout
 from .spec import BodySpec, load_body
@@ -292,7 +292,6 @@ class FastCat:
             for name, val in posture.items():
                 k = self.layout.joints.index(name) if name in self.layout.joints else -1
                 if k < 0:
-                    from ..errors import SpecError, did_you_mean
                     raise SpecError(f"unknown joint '{name}'" + did_you_mean(name, self.layout.joints))
                 qpos[self.core.joint_qpos[k]] = float(val)
         if noise:

@@ -127,17 +127,19 @@ class SensorLayout:
 
 
 def _locate(where: Where, i: int, name: str, message: str) -> Diagnostic:
+    """A Diagnostic carrying ``message`` at the location ``where`` gives for the i-th name."""
     w = where
-    if callable(w) and not isinstance(w, (Diagnostic, tuple)):
+    if callable(w):
         w = w(i, name)
-    elif isinstance(w, Sequence) and not isinstance(w, (tuple, str)):
+    elif isinstance(w, list) or (isinstance(w, Sequence) and w and not isinstance(w, (str, tuple))):
         w = w[i] if i < len(w) else None
+    elif isinstance(w, tuple) and w and isinstance(w[0], (tuple, Diagnostic)):
+        w = w[i] if i < len(w) else None  # a tuple of locations, one per name
     if isinstance(w, Diagnostic):
         return Diagnostic(message, w.file, w.line, w.col, w.path)
     if isinstance(w, tuple) and w:
-        file, line, col, path = (tuple(w) + ("<spec>", 0, 0, ()))[:4] if isinstance(w[0], str) else (
-            "<spec>", 0, 0, w)
-        return Diagnostic(message, file, int(line or 0), int(col or 0), tuple(path or ()))
+        file, line, col, path = (tuple(w) + (0, 0, ()))[:4]
+        return Diagnostic(message, str(file), int(line or 0), int(col or 0), tuple(path or ()))
     return Diagnostic(message, "<sensors>")
 
 

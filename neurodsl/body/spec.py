@@ -22,7 +22,7 @@ from typing import Annotated, Literal, Optional
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
 
-from ..errors import Collector, SpecError, did_you_mean
+from ..errors import Collector, did_you_mean
 from ..units import ANGLE, FORCE, LENGTH, MASS, TIME, UnitError, parse_quantity
 from ..validation import validate_document
 from ..yamlio import Document, load_yaml

@@ -31,10 +31,11 @@ import math
 from typing import Any
 
 import numpy as np
-from dm_control import composer, mjcf
+from dm_control import composer
 from dm_control.composer.observation import observable
 from dm_env import specs
 
+from ..errors import SpecError, did_you_mean
 from .builder import WORLD_CONAFFINITY, WORLD_CONTYPE, build_mjcf
 from .spec import BodySpec, load_body
 
@@ -110,12 +111,10 @@ class CatTask(composer.Task):
                  drop: float = 0.03, posture: dict[str, float] | None = None,
                  control_timestep: float | None = None, **params):
         if kind not in TASK_DEFAULTS:
-            from ..errors import SpecError, did_you_mean
             raise SpecError(f"unknown task '{kind}'" + did_you_mean(kind, TASKS)
                             + f" (tasks: {', '.join(TASKS)})")
         unknown = set(params) - set(TASK_DEFAULTS[kind])
         if unknown:
-            from ..errors import SpecError, did_you_mean
             k = sorted(unknown)[0]
             raise SpecError(f"task '{kind}' has no parameter '{k}'"
                             + did_you_mean(k, TASK_DEFAULTS[kind])
@@ -163,7 +162,6 @@ class CatTask(composer.Task):
         p = self.params
         side = p["side"]
         if side not in ("front", "right"):
-            from ..errors import SpecError
             raise SpecError(f"pendulum side must be 'front' or 'right', not '{side}'")
         r = float(p["radius"])
         h0 = self.spec.torso.height
@@ -234,7 +232,6 @@ class CatTask(composer.Task):
         for name, val in self.posture.items():
             j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "cat/" + name.replace(".", "_"))
             if j < 0:
-                from ..errors import SpecError, did_you_mean
                 raise SpecError(f"posture: unknown joint '{name}'"
                                 + did_you_mean(name, self.spec.joint_names()))
             qpos[model.jnt_qposadr[j]] = float(val)

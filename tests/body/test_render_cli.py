@@ -1,7 +1,6 @@
 """Headless rendering (MUJOCO_GL=egl) and the body CLI commands."""
 import json
 
-import numpy as np
 import pytest
 
 from neurodsl.body.spec import default_body_path
