@@ -228,3 +228,23 @@ def test_cli_validate_good_file_exits_0(validate_cli):
     r = _cli("validate", str(good))
     assert r.returncode == 0, r.stdout + r.stderr
     assert "Traceback" not in r.stdout + r.stderr
+
+
+def test_cli_validate_warnings_exit_0_unless_strict(validate_cli, tmp_path):
+    spec = tmp_path / "w.yaml"
+    spec.write_text("neurodsl: 1\npopulations:\n  A: {model: markin_rg}\n  B: {model: markin_rg}\n"
+                    "drives:\n  d: {signal: 1.0, targets: {A: 0.1}}\n")
+    r = _cli("validate", "w.yaml", cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "w.yaml:4:3: populations.B: warning: population 'B' is unreachable" in r.stdout + r.stderr
+
+
+@pytest.mark.xfail(strict=True, reason="cli.py main(): with standalone_mode=False click *returns* the exit code "
+                   "of typer.Exit(1) instead of raising, and main() ignores the return value, so "
+                   "`validate --strict` exits 0 despite warnings")
+def test_cli_validate_strict_fails_on_warnings(validate_cli, tmp_path):
+    spec = tmp_path / "w.yaml"
+    spec.write_text("neurodsl: 1\npopulations:\n  A: {model: markin_rg}\n  B: {model: markin_rg}\n"
+                    "drives:\n  d: {signal: 1.0, targets: {A: 0.1}}\n")
+    r = _cli("validate", "--strict", "w.yaml", cwd=tmp_path)
+    assert r.returncode != 0 and "Traceback" not in r.stdout + r.stderr

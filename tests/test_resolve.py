@@ -383,3 +383,20 @@ def test_example_user_model_adapts():
         return at(pop, 320) / float(res.output(pop)[(t > 200) & (t < 400)].max())
     assert frac("fast") < frac("slow")
     assert float(res.output("relay")[(t > 200) & (t < 400)].max()) > 0.3  # driven by 'slow'
+
+
+def test_yaml_anchors_and_merge_keys(tmp_path):
+    """Plain YAML reuse works and positions still point into the file."""
+    net = load_network(write(tmp_path, "a.yaml", """\
+        neurodsl: 1
+        populations:
+          RG-F: &rg {model: markin_rg, parameters: {g_NaP: 3.0 nS}, init: {V: -50 mV}}
+          RG-E:
+            <<: *rg
+            init: {V: -60 mV}
+        """))
+    f, e = net.populations["RG-F"], net.populations["RG-E"]
+    assert e.model == "markin_rg"
+    assert value(net, e.params["g_NaP"].expr) == 3.0
+    assert value(net, f.init["V"].expr) == -50.0 and value(net, e.init["V"].expr) == -60.0
+    assert net.sources[str(tmp_path / "a.yaml")].locate(("populations", "RG-E", "init", "V"))[0] == 6
