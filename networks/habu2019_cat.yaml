@@ -88,8 +88,8 @@ variables:
   w_load: {value: 0.0, min: 0.0, max: 5.0, description: leg load -| RG-F per body weight}
   F_load_th: {value: 2.0, description: leg load above which Ia passes (N)}
   # muscles: passive element (paper eq. 4) and output gain (eq. 1)
-  k_stiff: {value: 0.02, min: 0.0, max: 0.5, description: passive stiffness gain of every muscle}
-  l_eq: {value: 1.0, min: 0.7, max: 1.3, description: passive equilibrium length (l/L_opt)}
+  k_stiff: {value: 0.05, min: 0.0, max: 0.5, description: passive stiffness gain of every muscle}
+  l_eq: {value: 0.95, min: 0.7, max: 1.3, description: passive equilibrium length (l/L_opt)}
   lam: {value: 1.0, min: 0.3, max: 2.0, description: muscle output gain lambda}
 
 circuits:

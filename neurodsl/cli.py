@@ -106,11 +106,11 @@ def info(spec: Path, as_json: bool = typer.Option(False, "--json", help="machine
     from rich.table import Table
 
     t = Table(title=f"{net.name} ({spec})")
-    for col in ("circuit", "neurons", "interneurons", "synapses", "drive inputs", "feedback inputs"):
+    for col in ("circuit", "neurons", "interneurons", "synapses", "drive inputs", "feedback inputs", "PF-part parameters"):
         t.add_column(col)
     for k, v in c.items():
         t.add_row(k, str(v["neurons"]), str(v["interneurons"]), str(v["synapses"]), str(v["drive_inputs"]),
-                  str(v["feedback_inputs"]))
+                  str(v["feedback_inputs"]), str(v.get("pf_parameters", 0)))
     con = Console()
     con.print(t)
     con.print(f"free parameters (named variables): {c['total']['free_parameters']}; models: {', '.join(data['models'])}")
@@ -152,14 +152,60 @@ def simulate(spec: Path,
                f"({res.meta['method']}, dt {res.meta['dt_ms']} ms × {res.meta['substeps']}); wrote {out}")
 
 
+def _parse_opts(opts: Optional[List[str]]) -> dict:
+    out = {}
+    for s in opts or []:
+        if "=" not in s:
+            raise SpecError(f"--opt expects KEY=VALUE, got '{s}'")
+        k, v = s.split("=", 1)
+        try:
+            out[k.strip()] = float(v)
+        except ValueError:
+            out[k.strip()] = v.strip()
+    return out
+
+
+@app.command()
+def run(spec: Path,
+        task: str = typer.Option("suspended", help="suspended, flat, slope, step, lateral_step or pendulum"),
+        duration: float = typer.Option(10.0, help="simulated seconds"),
+        out: Path = typer.Option(..., "--out", "-o", help="run directory to write"),
+        opt: Optional[List[str]] = typer.Option(None, "--opt", help="task option KEY=VALUE (e.g. angle=9, height=0.03)"),
+        method: str = typer.Option("rk4", help="neural integrator: rk4, exp_euler, exp_midpoint, euler"),
+        substeps: int = typer.Option(1, help="neural steps per physics step"),
+        neural_dt: float = typer.Option(None, help="neural step in ms (must divide the physics step)"),
+        set_: Optional[List[str]] = typer.Option(None, "--set", help="override a named variable: NAME=VALUE"),
+        seed: int = typer.Option(0, help="seed for perturbations"),
+        noise: float = typer.Option(0.0, help="std of initial joint-angle perturbation (rad)"),
+        neural_noise: float = typer.Option(0.0, help="std of initial membrane-potential perturbation (mV)"),
+        record_every: int = typer.Option(1, help="record every N physics steps"),
+        progress: bool = typer.Option(True, help="show a progress bar")) -> None:
+    """Run network <-> muscles <-> physics in lock-step on a task; write traces and run.json."""
+    from .coupling import ClosedLoop
+
+    task = task.replace("-", "_")
+    loop = ClosedLoop(spec, task=task, method=method, substeps=substeps, neural_dt_ms=neural_dt,
+                      variables=_parse_sets(set_) or None, **_parse_opts(opt))
+    loop.reset(seed=seed, noise=noise, neural_noise_mV=neural_noise)
+    res = loop.run(duration, record_every=record_every, progress=progress and sys.stderr.isatty())
+    res.meta.update({"seed": seed, "noise_rad": noise, "neural_noise_mV": neural_noise})
+    res.save(out)
+    typer.echo(f"ran {res.meta['duration_s']:.3g} s of {res.meta['network']} on task '{task}' in "
+               f"{res.meta['wall_time_s']:.3g} s ({res.meta['real_time_factor']:.1f}x real time); wrote {out}")
+
+
 @app.command()
 def plot(run_dir: Path, window: float = typer.Option(None, help="plot only the last WINDOW seconds")) -> None:
     """Draw the figures of a run directory (activity traces; more for closed-loop and tuning runs)."""
-    if not (run_dir / "traces.npz").exists():
-        raise SpecError(f"{run_dir}: not a run directory (no traces.npz)")
-    from .plotting import plot_run
+    if _is_loop_dir(run_dir):
+        from .plotting_gait import plot_loop
 
-    for p in plot_run(run_dir, window_s=window):
+        paths = plot_loop(run_dir)
+    else:
+        from .plotting import plot_run
+
+        paths = plot_run(run_dir, window_s=window)
+    for p in paths:
         typer.echo(f"wrote {p}")
 
 
@@ -171,6 +217,17 @@ def summary(run_dir: Path, as_json: bool = typer.Option(False, "--json"),
     from .analysis.rhythm import rhythm_summary
     from .simulate import SimulationResult
 
+    if _is_loop_dir(run_dir):
+        from .analysis.loop import loop_summary
+        from .coupling import LoopResult
+
+        r = LoopResult.load(run_dir)
+        s = loop_summary(r.t, r.outputs, r.names, r.sensor_names, r.sensors, r.meta, transient=transient)
+        if as_json:
+            _echo_json(s)
+        else:
+            _print_loop_summary(s)
+        return
     res = SimulationResult.load(run_dir)
     outs = res.outputs if res.outputs.ndim == 2 else res.outputs[0]
     if reference and reference not in res.names:
@@ -189,6 +246,33 @@ def summary(run_dir: Path, as_json: bool = typer.Option(False, "--json"),
                        f"phase {v.get('phase_lag') if v.get('phase_lag') is None else round(v['phase_lag'], 3)}")
         else:
             typer.echo(f"  {n:>10}: no bursts")
+
+
+def _is_loop_dir(d: Path) -> bool:
+    import numpy as np
+
+    p = d / "traces.npz"
+    if not p.exists():
+        raise SpecError(f"{d}: not a run directory (no traces.npz)")
+    with np.load(p) as z:
+        return "sensors" in z.files
+
+
+def _print_loop_summary(s: dict) -> None:
+    f = lambda v, n=3: "—" if v is None else (f"{v:.{n}g}" if isinstance(v, float) else str(v))  # noqa: E731
+    typer.echo(f"task {s['task']}: {s['duration_s']:.1f} s, gait {s['gait']}, period {f(s['period_s'])} s, "
+               f"duty factor {f(s['duty_factor'])}, speed {f(s['speed_mps'])} m/s, "
+               f"real-time factor {f(s['real_time_factor'])}")
+    fall = s["fall"]["time_s"]
+    typer.echo(f"  fall: {'none' if fall is None else f'at {fall:.2f} s'}; roll {s['roll_range_deg']} deg")
+    typer.echo(f"  Hildebrand lags (re LH): " + ", ".join(f"{k} {f(v, 2)}" for k, v in s["hildebrand_lags"].items())
+               + f"; lift-off sequence {'-'.join(s['liftoff_sequence']) or '—'}")
+    for leg, v in s["legs"].items():
+        c = s["cpg"][leg]
+        po = c["pf_phase_order"]
+        typer.echo(f"  {leg}: stance {f(v['stance_s'])} s, swing {f(v['swing_s'])} s, duty {f(v['duty_factor'])}; "
+                   f"RG period {f(c['rhythm'].get('period_s'))} s (cv {f(c['rhythm'].get('period_cv'), 2)})"
+                   + (f"; PF order ok in {po['cycles_in_order']}/{po['cycles']} cycles" if po else ""))
 
 
 @app.command()

@@ -132,8 +132,34 @@ def counts(net: ResolvedNetwork) -> dict:
     for f in net.feedback.values():
         for tgt, _, _ in f.targets:
             bucket(net.populations[tgt].instance)["feedback_inputs"] += 1
+    # PF-part parameters, counted per circuit instance the way the paper counts them: every weight
+    # onto a PF neuron or onto one of the PF neurons' own inhibitory interneurons (RG -> PF,
+    # PF -> In, In -| PF), every drive gain onto a PF neuron, and every parameter override of a PF
+    # neuron.  PF -> Mn weights belong to the motor synergies, not to the PF part.
+    role = {n: d["role"] for n, d in G.nodes(data=True) if d["kind"] == "population"}
+    pf_inter = set()
+    for n, d in G.nodes(data=True):
+        if d.get("kind") == "population" and d.get("interneuron"):
+            srcs = {u for u, _, e in G.in_edges(n, data=True) if e["kind"] == "synapse" and e["type"] != "inhibitory"}
+            if srcs and all(role.get(u) == "PF" for u in srcs):
+                pf_inter.add(n)
+    for s in net.synapses:
+        if role.get(s.target) == "PF" or s.target in pf_inter:
+            bucket(net.populations[s.target].instance).setdefault("pf_parameters", 0)
+            bucket(net.populations[s.target].instance)["pf_parameters"] += 1
+    for d in net.drives.values():
+        for tgt, _, _ in d.targets:
+            if role.get(tgt) == "PF":
+                bucket(net.populations[tgt].instance).setdefault("pf_parameters", 0)
+                bucket(net.populations[tgt].instance)["pf_parameters"] += 1
+    for n, p in net.populations.items():
+        if role.get(n) == "PF" and p.params:
+            bucket(p.instance).setdefault("pf_parameters", 0)
+            bucket(p.instance)["pf_parameters"] += len(p.params)
+    for b in out.values():
+        b.setdefault("pf_parameters", 0)
     total = {k: sum(v[k] for v in out.values()) for k in
-             ("neurons", "interneurons", "synapses", "drive_inputs", "feedback_inputs")}
+             ("neurons", "interneurons", "synapses", "drive_inputs", "feedback_inputs", "pf_parameters")}
     total["free_parameters"] = len(net.variables)
     total["populations"] = len(net.populations)
     total["instances"] = len(net.instances)

@@ -1,0 +1,204 @@
+"""Gait analysis of a closed-loop run: footfalls, duty factor, Hildebrand phase lags, gait class.
+
+Definitions (all documented thresholds are arguments):
+
+* **Stance** of a leg: its foot's ground normal force above ``load_threshold`` (default 2 % of body
+  weight).  In a task without ground contact (suspended) the stance proxy is the leg's RG-E burst
+  (``stance_from="rg"``), so the same metrics describe stepping in the air.
+* **Cycle**: touchdown to touchdown of the same leg; period = median cycle duration after the
+  transient; duty factor = stance duration / period.
+* **Hildebrand phase lag** of a leg: the time of its touchdown after the left-hind touchdown, as a
+  fraction of the LH cycle (Hildebrand 1965).  LF's lag φ classifies symmetric gaits:
+  pace φ ≈ 0, lateral-sequence walk 0 < φ < 0.5, trot φ ≈ 0.5, diagonal-sequence walk 0.5 < φ < 1.
+  A gait is asymmetric when the left-right lag of a girdle is far from 0.5: bound when both girdles'
+  left-right lags are ≈ 0, gallop otherwise.
+* **Fall**: the first time the torso height drops below ``fall_height_fraction`` of its height at
+  the end of the first 0.5 s, or |roll| or |pitch| exceeds ``fall_angle_deg``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Footfalls", "footfalls", "classify_gait", "gait_summary", "LEGS"]
+
+LEGS = ("LF", "RF", "LH", "RH")
+
+
+@dataclass
+class Footfalls:
+    """Per leg: touchdown and lift-off times (s), complete stances only."""
+
+    touchdown: dict[str, np.ndarray]
+    liftoff: dict[str, np.ndarray]
+
+    def stances(self, leg: str) -> list[tuple[float, float]]:
+        return list(zip(self.touchdown[leg], self.liftoff[leg]))
+
+
+def _intervals(t: np.ndarray, on: np.ndarray, min_dur: float) -> tuple[np.ndarray, np.ndarray]:
+    d = np.diff(on.astype(np.int8))
+    starts = np.nonzero(d == 1)[0] + 1
+    ends = np.nonzero(d == -1)[0] + 1
+    tds, los = [], []
+    for s in starts:
+        e = ends[ends > s]
+        if e.size == 0:
+            break
+        if t[e[0]] - t[s] >= min_dur:
+            tds.append(t[s])
+            los.append(t[e[0]])
+    # merge gaps shorter than min_dur (contact chatter)
+    mt, ml = [], []
+    for a, b in zip(tds, los):
+        if ml and a - ml[-1] < min_dur:
+            ml[-1] = b
+        else:
+            mt.append(a)
+            ml.append(b)
+    return np.array(mt), np.array(ml)
+
+
+def footfalls(t: np.ndarray, stance: dict[str, np.ndarray], min_duration: float = 0.03) -> Footfalls:
+    """Touchdowns and lift-offs from boolean stance traces (``t`` in s)."""
+    td, lo = {}, {}
+    for leg, on in stance.items():
+        td[leg], lo[leg] = _intervals(np.asarray(t), np.asarray(on, bool), min_duration)
+    return Footfalls(td, lo)
+
+
+def _lag(ref: np.ndarray, other: np.ndarray) -> float | None:
+    """Circular mean phase of ``other``'s events within ``ref``'s cycles."""
+    if ref.size < 2 or other.size == 0:
+        return None
+    ph = []
+    for a, b in zip(ref[:-1], ref[1:]):
+        inside = other[(other >= a) & (other < b)]
+        if inside.size:
+            ph.append((inside[0] - a) / (b - a))
+    if not ph:
+        return None
+    ang = np.angle(np.mean(np.exp(2j * np.pi * np.array(ph))))
+    return float((ang / (2 * np.pi)) % 1.0)
+
+
+def _near(x: float | None, c: float, tol: float) -> bool:
+    if x is None:
+        return False
+    d = abs((x - c + 0.5) % 1.0 - 0.5)
+    return d <= tol
+
+
+def classify_gait(lags: dict[str, float | None], duty: float | None, tol: float = 0.1) -> str:
+    """Gait class from Hildebrand lags (relative to LH) and the mean duty factor."""
+    lf, rh, rf = lags.get("LF"), lags.get("RH"), lags.get("RF")
+    if lf is None or rh is None or rf is None:
+        return "none"
+    lr_hind = rh  # RH relative to LH
+    lr_fore = (rf - lf) % 1.0
+    if not (_near(lr_hind, 0.5, 0.15) and _near(lr_fore, 0.5, 0.15)):
+        if _near(lr_hind, 0.0, tol) and _near(lr_fore, 0.0, tol):
+            return "bound"
+        return "gallop"
+    if _near(lf, 0.0, tol):
+        return "pace"
+    if _near(lf, 0.5, tol):
+        return "trot"
+    if 0.0 < lf < 0.5:
+        return "lateral-sequence walk" if (duty or 0) > 0.5 else "lateral-sequence run"
+    return "diagonal-sequence walk" if (duty or 0) > 0.5 else "diagonal-sequence run"
+
+
+def gait_summary(t: np.ndarray, sensors: dict[str, np.ndarray], stance: dict[str, np.ndarray] | None = None,
+                 transient: float = 2.0, body_weight: float = 58.84, load_threshold: float | None = None,
+                 fall_height_fraction: float = 0.6, fall_angle_deg: float = 45.0, window: float = 1.0) -> dict:
+    """Metrics of a run.  ``sensors``: name → trace (the body's flat names); ``t`` in s.
+
+    ``stance`` (leg → boolean trace) overrides the load-based stance detection.
+    """
+    t = np.asarray(t, float)
+    out: dict = {}
+    thr = 0.02 * body_weight if load_threshold is None else load_threshold
+    if stance is None:
+        stance = {leg: np.asarray(sensors[f"{leg}.foot.load"]) > thr for leg in LEGS}
+        out["stance_from"] = f"foot load > {thr:.2f} N"
+    else:
+        out.setdefault("stance_from", "given")
+    # falls
+    z = np.asarray(sensors.get("torso.z", np.zeros_like(t)))
+    roll = np.degrees(np.asarray(sensors.get("torso.roll", np.zeros_like(t))))
+    pitch = np.degrees(np.asarray(sensors.get("torso.pitch", np.zeros_like(t))))
+    k0 = min(len(t) - 1, int(np.searchsorted(t, t[0] + 0.5)))
+    z0 = float(z[k0]) if len(z) else 0.0
+    bad = (z < fall_height_fraction * z0) | (np.abs(roll) > fall_angle_deg) | (np.abs(pitch) > fall_angle_deg)
+    bad[:k0] = False
+    fall_t = float(t[np.argmax(bad)]) if bad.any() else None
+    out["fall"] = {"time_s": fall_t, "torso_height_start_m": z0,
+                   "criteria": f"z < {fall_height_fraction} z(0.5 s) or |roll|,|pitch| > {fall_angle_deg} deg"}
+    t_end = fall_t if fall_t is not None else float(t[-1])
+    # speed
+    x = np.asarray(sensors.get("torso.x", np.zeros_like(t)))
+    keep = (t >= t[0] + transient) & (t <= t_end)
+    if keep.sum() > 2:
+        dur = t[keep][-1] - t[keep][0]
+        out["speed_mps"] = float((x[keep][-1] - x[keep][0]) / dur) if dur > 0 else None
+        wins = []
+        w0 = t[keep][0]
+        while w0 + window <= t[keep][-1] + 1e-9:
+            a, b = np.searchsorted(t, [w0, w0 + window])
+            b = min(b, len(t) - 1)
+            wins.append(float((x[b] - x[a]) / (t[b] - t[a])))
+            w0 += window
+        out["speed_per_window_mps"] = wins
+    else:
+        out["speed_mps"] = None
+        out["speed_per_window_mps"] = []
+    out["roll_range_deg"] = [float(roll[keep].min()), float(roll[keep].max())] if keep.any() else None
+    out["pitch_range_deg"] = [float(pitch[keep].min()), float(pitch[keep].max())] if keep.any() else None
+    # footfalls after the transient
+    ff = footfalls(t[keep], {leg: np.asarray(stance[leg])[keep] for leg in LEGS})
+    legs = {}
+    periods = []
+    for leg in LEGS:
+        td, lo = ff.touchdown[leg], ff.liftoff[leg]
+        cyc = np.diff(td)
+        per = float(np.median(cyc)) if cyc.size else None
+        st = lo - td
+        # swing: lift-off to the next touchdown
+        sw = td[1:] - lo[:-1] if td.size > 1 else np.array([])
+        legs[leg] = {
+            "steps": int(td.size), "period_s": per,
+            "stance_s": float(np.mean(st)) if st.size else None,
+            "swing_s": float(np.mean(sw)) if sw.size else None,
+            "duty_factor": float(np.mean(st) / per) if (st.size and per) else None,
+        }
+        if per:
+            periods.append(per)
+    out["legs"] = legs
+    out["period_s"] = float(np.median(periods)) if periods else None
+    duties = [v["duty_factor"] for v in legs.values() if v["duty_factor"] is not None]
+    out["duty_factor"] = float(np.mean(duties)) if duties else None
+    lags = {leg: (_lag(ff.touchdown["LH"], ff.touchdown[leg]) if leg != "LH" else 0.0) for leg in LEGS}
+    out["hildebrand_lags"] = lags
+    out["gait"] = classify_gait(lags, out["duty_factor"])
+    # footfall and lift-off sequences within one LH cycle
+    events = sorted((tt, leg) for leg in LEGS for tt in ff.touchdown[leg])
+    lifts = sorted((tt, leg) for leg in LEGS for tt in ff.liftoff[leg])
+    out["footfall_sequence"] = _sequence(events)
+    out["liftoff_sequence"] = _sequence(lifts)
+    return out
+
+
+def _sequence(events: list[tuple[float, str]]) -> list[str]:
+    """The most common cyclic order of four distinct legs in the event list, as a list."""
+    from collections import Counter
+
+    seqs = Counter()
+    for i in range(len(events) - 3):
+        win = [leg for _, leg in events[i:i + 4]]
+        if len(set(win)) == 4:
+            k = win.index("LF")
+            seqs[tuple(win[k:] + win[:k])] += 1
+    return list(seqs.most_common(1)[0][0]) if seqs else []
