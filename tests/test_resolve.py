@@ -400,3 +400,30 @@ def test_yaml_anchors_and_merge_keys(tmp_path):
     assert value(net, e.params["g_NaP"].expr) == 3.0
     assert value(net, f.init["V"].expr) == -50.0 and value(net, e.init["V"].expr) == -60.0
     assert net.sources[str(tmp_path / "a.yaml")].locate(("populations", "RG-E", "init", "V"))[0] == 6
+
+
+def test_a_file_may_redefine_a_builtin_model(tmp_path):
+    net = load_network(write(tmp_path, "o.yaml", """\
+        neurodsl: 1
+        models:
+          markin_interneuron:
+            state: {V: {init: -60 mV}}
+            parameters: {C: 20 pF, g_L: 1.6 nS, E_L: -55 mV}
+            inputs: {g_e: excitatory}
+            equations: ["dV/dt = -g_L * (V - E_L) / C"]
+            output: heaviside(V + 50)
+        populations:
+          I: {model: markin_interneuron}
+        """))
+    m = net.models["markin_interneuron"]
+    assert m.param_defaults == {"C": 20.0, "g_L": 1.6, "E_L": -55.0}
+    assert m.inputs == ["g_e"]
+    # ... but only once: a second definition in the same network is a duplicate
+    with pytest.raises(SpecError) as ei:
+        load_network(write(tmp_path, "o2.yaml", """\
+            neurodsl: 1
+            include: [o.yaml]
+            models:
+              markin_interneuron: {extends: markin_nap_k}
+            """))
+    assert any("duplicate model 'markin_interneuron'" in d.message for d in ei.value.diagnostics)
