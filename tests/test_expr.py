@@ -523,3 +523,13 @@ def test_constant_folding_of_complex_power_does_not_crash(tmp_path):
         load_network(spec)
     except SpecError:
         pass
+
+
+@pytest.mark.xfail(strict=True, reason="expr._diff of a % b returns only da: d/dx (c % x) should be -floor(c / x) "
+                   "(here -3 at x = 2), the symbolic derivative is 0")
+def test_derivative_of_modulo_in_the_divisor():
+    e = parse_expr("7.3 % x")
+    for x in (2.0, 1.7, 3.1):
+        h = 1e-6
+        num = (float(evaluate(e, {"x": x + h})) - float(evaluate(e, {"x": x - h}))) / (2 * h)
+        assert float(evaluate(diff(e, "x"), {"x": x})) == pytest.approx(num, rel=1e-4)
