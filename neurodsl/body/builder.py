@@ -9,8 +9,9 @@ The model (names are MJCF names; the flat, dotted names used by feedback specs a
 * per leg ``LF, RF, LH, RH`` a chain of bodies ``<leg>_<segment>`` whose frames sit at their proximal
   joints and are world-aligned in the standing posture; hinge ``<leg>_<joint>`` about +y.
 * the foot: sphere geom ``<leg>_foot`` on the last segment, touch site ``<leg>_foot_touch``.
-* per muscle a spatial tendon ``<leg>_<muscle>`` through its sites, and a ``motor`` actuator of the
-  same name on it (ctrl = tendon force, negative = pulling; the muscle model sets it each step).
+* per muscle a spatial tendon ``<leg>_<muscle>`` through its sites, and a ``general`` actuator of
+  the same name on it: force = ctrl + biasprm[2]·(tendon velocity), both set by the muscle model
+  each step (negative = pulling; biasprm[2] = −dF/dv makes the force–velocity damping implicit).
 * sensors, in this order: jointpos ×12, jointvel ×12, tendonpos ×24, tendonvel ×24, touch ×4,
   torso framepos, framequat, framelinvel.  :mod:`neurodsl.body.sensors` relies on this order.
 
@@ -123,7 +124,7 @@ def build_mjcf(spec: BodySpec, *, free: bool = False, model_name: str | None = N
     d.joint.limited = True
     d.tendon.width = 0.0025
     d.tendon.rgba = _MUSCLE_RGBA
-    d.motor.ctrllimited = False
+    d.general.ctrllimited = False
     d.site.rgba = (0.2, 0.2, 0.9, 1)
     d.site.size = [0.004]
 
@@ -192,7 +193,8 @@ def build_mjcf(spec: BodySpec, *, free: bool = False, model_name: str | None = N
             t = root.tendon.add("spatial", name=f"{leg}_{m.name}")
             for sname in m.path:
                 t.add("site", site=f"{leg}_{sname}")
-            root.actuator.add("motor", name=f"{leg}_{m.name}", tendon=f"{leg}_{m.name}", gear=[1])
+            root.actuator.add("general", name=f"{leg}_{m.name}", tendon=f"{leg}_{m.name}", gear=[1],
+                              gaintype="fixed", gainprm=[1], biastype="affine", biasprm=[0, 0, 0])
 
     L = layout(spec)
     for j in L.mj_joints:

@@ -80,12 +80,21 @@ def _fill_sensors_py(sd, off, nj, nm, nf, inv_L, force, act, out):
     out[k + 6] = sd[base + 7]
 
 
+def _int_sum_py(a):
+    t = 0
+    for i in range(a.shape[0]):
+        t += a[i]
+    return t
+
+
 if HAVE_NUMBA:
     import numba
 
     fill_sensors = numba.njit(cache=True, nogil=True)(_fill_sensors_py)
+    _int_sum = numba.njit(cache=True, nogil=True)(_int_sum_py)
 else:  # pragma: no cover
     fill_sensors = _fill_sensors_py
+    _int_sum = _int_sum_py
 
 
 def _contiguous(ids: list[int], what: str) -> int:
@@ -125,12 +134,13 @@ class CatCore:
         self._data = None
         self._views = None
         self._warn_total = 0
+        self._fsum = 0.0
 
     # ------------------------------------------------------------------ binding
     def _bind(self, data: mujoco.MjData):
         t0, a0, nm = self.tendon0, self.act0, self.nm
         self._views = (data.ten_length[t0:t0 + nm], data.ten_velocity[t0:t0 + nm],
-                       data.ctrl[a0:a0 + nm], data.sensordata)
+                       data.ctrl[a0:a0 + nm], self.model.actuator_biasprm)
         self._data = data
         self._warnings = data.warning.number
 
@@ -143,14 +153,15 @@ class CatCore:
             data.eq_active[self._eq_hold] = 1
         mujoco.mj_forward(self.model, data)
         self._warn_total = int(self._warnings.sum())
+        self._fsum = 0.0
 
     # ------------------------------------------------------------------ per step
     def pre_step(self, data: mujoco.MjData) -> None:
         """Muscle forces from the current tendon state → actuator controls (call before mj_step2)."""
         if data is not self._data:
             self._bind(data)
-        tl, tv, ctrl, _ = self._views
-        self.muscles.step(tl, tv, ctrl)
+        tl, tv, ctrl, bias = self._views
+        self._fsum = self.muscles.step(tl, tv, ctrl, bias, self.act0)
         if not self._released and data.time >= self.release_time - 1e-12:
             data.eq_active[self._eq_hold] = 0
             self._released = True
@@ -169,9 +180,8 @@ class CatCore:
         """Raise :class:`NumericError` on a new MuJoCo warning or a non-finite state or force.
 
         ``since``: simulated time (s) of the previous check, to report the interval."""
-        total = int(self._warnings.sum())
-        bad_force = not np.isfinite(self.muscles.force).all()
-        if total == self._warn_total and not bad_force:
+        total = _int_sum(self._warnings)
+        if total == self._warn_total and math.isfinite(self._fsum):
             return
         self._warn_total = total
         when = (f"between t = {since * 1e3:.1f} and {data.time * 1e3:.1f} ms" if since is not None
@@ -192,6 +202,12 @@ class CatCore:
     def _bad_variable(self, data: mujoco.MjData) -> str:
         """The quantity MuJoCo flagged first (from its warning info), else the first non-finite one."""
         m, w = self.model, data.warning
+        P = self.muscles.P
+        bad = np.argwhere(~np.isfinite(P))
+        if bad.size:  # a muscle parameter (set at run time, e.g. by a tuner)
+            row, i = (int(v) for v in bad[0])
+            par = ("F_max", "L_opt", "k_stiff", "l_eq", "lambda")[row]
+            return f"{self.muscles.names[i]}.{par}"
         flagged = {n: i for i, n in enumerate(_WARN_NAMES) if self._warnings[i]}
         if "mjWARN_BADQPOS" in flagged:
             return self._joint_of(w[flagged["mjWARN_BADQPOS"]].lastinfo, m.jnt_qposadr, "angle")

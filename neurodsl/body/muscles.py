@@ -26,8 +26,11 @@ dynamics, integrated exactly over each physics step::
 
     da/dt = (u − a) / τ,    τ = tau_act if u > a else tau_deact
 
-The force is applied through a ``motor`` actuator on the muscle's spatial tendon with
-``ctrl = −F`` (a negative tendon force pulls).  The hot path is one compiled kernel
+The force is applied through an actuator on the muscle's spatial tendon (a negative tendon force
+pulls).  Its force–velocity damping dF/dv is handed to MuJoCo as the actuator's velocity bias, so
+the implicit integrators (``implicitfast``, the default) treat it implicitly: actuator force
+``= ctrl + bias2·v`` with ``bias2 = −dF/dv`` and ``ctrl = −F + (dF/dv)·v`` equals −F at the step's
+start velocity.  The hot path is one compiled kernel
 (:func:`muscle_step`) when numba is available, plain numpy otherwise.
 """
 
@@ -82,10 +85,18 @@ def passive_force(l, k_stiff, l_eq, k1=0.01):
 
 
 # ----------------------------------------------------------------------------- hot kernel
-def _muscle_step_py(length, velocity, u, act, P, C, alpha_up, alpha_down, force, ctrl):
-    """One physics step of all muscles, in place: activation update, force, ctrl = −force."""
+def _muscle_step_py(length, velocity, u, act, P, C, alpha_up, alpha_down, force, ctrl, bias, row0):
+    """One physics step of all muscles, in place: activation update, force F, actuator inputs.
+    Returns the sum of the forces (non-finite if any force is).
+
+    Without ``bias`` rows (``bias.shape[0] == 0``): ``ctrl = −F``.  With them (the actuators'
+    ``biasprm``, from row ``row0``): ``bias[row0 + i, 2] = −dF/dv`` and ``ctrl = −F + (dF/dv)·v``, so
+    the actuator force ``ctrl + bias2·v`` is −F now and MuJoCo's implicit integrators treat the
+    force–velocity damping implicitly (stable at 1 ms even for the light feet at full activation).
+    """
     beta, omega, rho, V_max = C[0], C[1], C[2], C[3]
     c_v0, c_v1, b_v, a_v0, a_v1, a_v2, k1 = C[4], C[5], C[6], C[7], C[8], C[9], C[10]
+    total = 0.0
     for i in range(length.shape[0]):
         ui = u[i]
         if ui < 0.0:
@@ -109,21 +120,40 @@ def _muscle_step_py(length, velocity, u, act, P, C, alpha_up, alpha_down, force,
         elif lt > 1.2:
             lt = 1.2
         if v <= 0.0:
-            vs = v if v > V_max else V_max
-            fv = (V_max - vs) / (V_max + (c_v0 + c_v1 * lt) * vs)
+            kv = c_v0 + c_v1 * lt
+            if v > V_max:
+                den = V_max + kv * v
+                fv = (V_max - v) / den
+                dfv = -V_max * (1.0 + kv) / (den * den)
+            else:
+                fv = 0.0
+                dfv = 0.0
         else:
-            fv = (b_v - (a_v0 + a_v1 * lt + a_v2 * lt * lt) * v) / (b_v + v)
+            cv = a_v0 + a_v1 * lt + a_v2 * lt * lt
+            fv = (b_v - cv * v) / (b_v + v)
+            dfv = -b_v * (1.0 + cv) / ((b_v + v) * (b_v + v))
         if fv < 0.0:
             fv = 0.0
+            dfv = 0.0
         x = (l - P[3, i]) / k1
         if x > 0.0:
             sp = x + math.log1p(math.exp(-x))
         else:
             sp = math.log1p(math.exp(x))
-        f = P[0, i] * (P[4, i] * ai * fl * fv + P[2, i] * sp)
+        gain = P[0, i] * P[4, i] * ai * fl
+        f = gain * fv + P[0, i] * P[2, i] * sp
         force[i] = f
-        ctrl[i] = -f
+        total += f
+        if bias.shape[0] > 0:
+            dfdv = gain * dfv * inv_L  # N per m/s, >= 0
+            bias[row0 + i, 2] = -dfdv
+            ctrl[i] = -f + dfdv * velocity[i]
+        else:
+            ctrl[i] = -f
+    return total
 
+
+_NO_BIAS = np.zeros((0, 10))
 
 if HAVE_NUMBA:
     muscle_step = numba.njit(cache=True, fastmath=False, nogil=True)(_muscle_step_py)
@@ -192,10 +222,13 @@ class MuscleModel:
     def set_excitation(self, u) -> None:
         self.u[:] = u
 
-    def step(self, length: np.ndarray, velocity: np.ndarray, ctrl: np.ndarray) -> np.ndarray:
-        muscle_step(length, velocity, self.u, self.act, self.P, self.C, self.alpha_up,
-                    self.alpha_down, self.force, ctrl)
-        return self.force
+    def step(self, length: np.ndarray, velocity: np.ndarray, ctrl: np.ndarray,
+             bias: np.ndarray | None = None, row0: int = 0) -> np.ndarray:
+        """Advance activation, compute :attr:`force`; write ``ctrl`` (and the actuators' velocity
+        bias ``bias[row0 + i, 2]`` when given: implicit force–velocity damping).  Returns the sum of
+        the forces (a cheap finiteness check)."""
+        return muscle_step(length, velocity, self.u, self.act, self.P, self.C, self.alpha_up,
+                           self.alpha_down, self.force, ctrl, _NO_BIAS if bias is None else bias, row0)
 
     def forces(self, length, velocity, activation) -> np.ndarray:
         """Tension for given lengths (m), velocities (m/s) and activations, without state change."""

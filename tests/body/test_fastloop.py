@@ -94,4 +94,4 @@ def test_numeric_error_bad_muscle_parameter():
     cat.muscles.F_max[3] = np.nan        # LF.BRA
     with pytest.raises(NumericError) as e:
         cat.step()
-    assert e.value.variable == "LF.BRA.force"
+    assert e.value.variable == "LF.BRA.F_max"

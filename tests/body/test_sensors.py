@@ -66,7 +66,7 @@ def test_values_match_state():
     lnorm = s[cat.sensor_index([m + ".lnorm" for m in cat.muscle_names])]
     assert np.allclose(lnorm, ln / cat.muscles.L_opt)
     force = s[cat.sensor_index([m + ".force" for m in cat.muscle_names])]
-    assert np.allclose(force, -d.ctrl[:24]) and np.all(force > 0)
+    assert np.allclose(force, -d.actuator_force[:24]) and np.all(force > 0)
     act = s[cat.sensor_index([m + ".activation" for m in cat.muscle_names])]
     assert np.allclose(act, 0.2)
     # standing: the feet carry the weight

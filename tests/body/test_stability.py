@@ -31,3 +31,19 @@ def test_random_activations_with_activation_dynamics():
         cat.set_excitation(rng.uniform(0.0, 1.0, 24))
         cat.step(50)
     assert not cat.data.warning.number.any()
+
+
+@pytest.mark.parametrize("a", [0.3, 1.0])
+def test_constant_activation_comes_to_rest(a):
+    """No numerical chatter: suspended legs under constant (even full) activation settle; the
+    force–velocity damping is integrated implicitly (actuator velocity bias)."""
+    cat = FastCat(task="suspended")
+    cat.set_excitation(np.full(24, a))
+    cat.step(3000)
+    vmax = 0.0
+    for _ in range(200):
+        cat.step()
+        vmax = max(vmax, np.abs(cat.read_sensors()[12:24]).max())
+    assert vmax < 0.01
+    # the actuators apply exactly the muscle tension at the step's start
+    assert np.allclose(-cat.data.actuator_force[:24], cat.muscles.force, rtol=1e-9, atol=1e-9)
