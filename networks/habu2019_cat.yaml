@@ -286,4 +286,4 @@ body:
 monitors:
   - {populations: all, variables: [V], every: 1 ms}
 
-simulation: {duration: 10 s, dt: 1 ms, method: exp_midpoint, substeps: 4}
+simulation: {duration: 10 s, dt: 1 ms, method: rk4, substeps: 1}

@@ -171,8 +171,8 @@ def run(spec: Path,
         duration: float = typer.Option(10.0, help="simulated seconds"),
         out: Path = typer.Option(..., "--out", "-o", help="run directory to write"),
         opt: Optional[List[str]] = typer.Option(None, "--opt", help="task option KEY=VALUE (e.g. angle=9, height=0.03)"),
-        method: str = typer.Option("rk4", help="neural integrator: rk4, exp_euler, exp_midpoint, euler"),
-        substeps: int = typer.Option(1, help="neural steps per physics step"),
+        method: str = typer.Option(None, help="neural integrator: rk4, exp_euler, exp_midpoint, euler (default: the spec's)"),
+        substeps: int = typer.Option(None, help="neural steps per physics step (default: the spec's)"),
         neural_dt: float = typer.Option(None, help="neural step in ms (must divide the physics step)"),
         set_: Optional[List[str]] = typer.Option(None, "--set", help="override a named variable: NAME=VALUE"),
         seed: int = typer.Option(0, help="seed for perturbations"),
@@ -264,7 +264,8 @@ def _print_loop_summary(s: dict) -> None:
                f"duty factor {f(s['duty_factor'])}, speed {f(s['speed_mps'])} m/s, "
                f"real-time factor {f(s['real_time_factor'])}")
     fall = s["fall"]["time_s"]
-    typer.echo(f"  fall: {'none' if fall is None else f'at {fall:.2f} s'}; roll {s['roll_range_deg']} deg")
+    typer.echo(f"  fall: {'none' if fall is None else f'at {fall:.2f} s, ' + str(s['fall']['cause'])}; "
+               f"roll {s['roll_range_deg']} deg, pitch {s['pitch_range_deg']} deg")
     typer.echo(f"  Hildebrand lags (re LH): " + ", ".join(f"{k} {f(v, 2)}" for k, v in s["hildebrand_lags"].items())
                + f"; lift-off sequence {'-'.join(s['liftoff_sequence']) or '—'}")
     for leg, v in s["legs"].items():

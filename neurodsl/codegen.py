@@ -32,7 +32,7 @@ from .model import ModelIR
 
 __all__ = ["generate_module", "load_kernels", "cache_dir"]
 
-KERNEL_VERSION = "7"
+KERNEL_VERSION = "8"
 
 
 def cache_dir() -> Path:
@@ -302,6 +302,19 @@ def run(Y, t0, h, nsub, method, nsteps, rec_every, rec_state, rec_out, buf_state
                 status[b] = s
                 fail_step[b] = n + 1
                 break
+
+
+@njit(cache=True)
+def couple_step(Y, t, h, nsub, method, net, ext, work, status, sens, sidx, scale, mn, u, out):
+    """Closed-loop network step: sensors -> ext, advance, motoneuron outputs -> u (one call)."""
+    for j in range(sidx.shape[0]):
+        ext[0, j] = sens[sidx[j]] * scale[j]
+    bad = advance(Y, t, h, nsub, method, net, ext, work, status)
+    outputs(t + h * nsub, Y[0], net[0][0], out, net[21])
+    for i in range(mn.shape[0]):
+        if mn[i] >= 0:
+            u[i] = out[mn[i]]
+    return bad
 
 
 @njit(cache=True)

@@ -79,13 +79,13 @@ class LoopResult:
 class ClosedLoop:
     """A compiled network bound to a body in a task.
 
-    ``ClosedLoop(network, task="suspended", body=None, method="rk4", substeps=1, variables=None,
-    **task_params)``.  ``network`` is a path, a :class:`ResolvedNetwork` or a
+    ``ClosedLoop(network, task="suspended", body=None, method=None, substeps=None, variables=None,
+    **task_params)``; method and substeps default to the spec's ``simulation`` section.  ``network`` is a path, a :class:`ResolvedNetwork` or a
     :class:`CompiledNetwork`; ``body`` a body spec path (default ``bodies/cat.yaml``).
     """
 
-    def __init__(self, network: Any, task: str = "suspended", body: Any = None, method: str = "rk4",
-                 substeps: int = 1, variables: Mapping[str, float] | None = None, neural_dt_ms: float | None = None,
+    def __init__(self, network: Any, task: str = "suspended", body: Any = None, method: str | None = None,
+                 substeps: int | None = None, variables: Mapping[str, float] | None = None, neural_dt_ms: float | None = None,
                  **task_params):
         from .body.fastloop import FastCat
 
@@ -97,6 +97,9 @@ class ClosedLoop:
             net = network if isinstance(network, ResolvedNetwork) else load_network(network)
             self.cn = compile_network(net, variables)
         net = self.cn.net
+        method = method or net.simulation.method
+        if substeps is None:
+            substeps = net.simulation.substeps
         if self.cn.batch != 1:
             raise SpecError("the closed loop runs one parameter set at a time (batch of 1)")
         if method not in METHODS:
@@ -225,29 +228,43 @@ class ClosedLoop:
         self.cat.read_sensors(self._sens)
 
     def step(self, n: int = 1) -> None:
-        """``n`` lock-step physics steps."""
+        """``n`` lock-step physics steps (sensors are read at the start of each)."""
+        cat, cn = self.cat, self.cn
+        if self.max_delay > 0:
+            return self._step_delayed(n)
+        couple = cn.kernels.couple_step
+        tup, ext, work, status = cn.net_tuple, self.ext, self.work, self.status
+        sens, idx, scale, mn, out = self._sens, self.sensor_idx, self.scale, self.mn_index, self.out
+        u = cat.muscles.u  # the muscle model's excitation buffer, filled in place
+        read, cstep = cat.read_sensors, cat.step
+        Y, h, nsub, m = self.Y, self.h, self.substeps, self.method
+        for _ in range(n):
+            read(sens)
+            if couple(Y, self.t_ms, h, nsub, m, tup, ext, work, status, sens, idx, scale, mn, u, out):
+                self._raise_nonfinite()
+            self.t_ms += self.dt_ms
+            cstep()
+        self._k += n
+
+    def _raise_nonfinite(self) -> None:
+        i = int(self.status[0])
+        raise NumericError(f"network state '{self.cn.state_names[i]}' became non-finite at t = "
+                           f"{self.t_ms / 1000:.3f} s", time_ms=self.t_ms, variable=self.cn.state_names[i])
+
+    def _step_delayed(self, n: int) -> None:
+        """The same step with per-sensor delays (ring buffer of whole physics steps)."""
         cat, cn, ext, idx, scale = self.cat, self.cn, self.ext, self.sensor_idx, self.scale
-        adv = cn.kernels.advance
-        outs = cn.kernels.outputs_member
-        tup = cn.net_tuple
-        has_sensors = idx.size > 0
-        delayed = self.max_delay > 0
+        adv, outs, tup = cn.kernels.advance, cn.kernels.outputs_member, cn.net_tuple
         mn = self.mn_index
         driven = mn >= 0
+        L = self.max_delay + 1
+        cols = np.arange(len(idx))
         for _ in range(n):
-            if has_sensors:
-                cat.read_sensors(self._sens)
-                vals = self._sens[idx] * scale
-                if delayed:
-                    self._buf[self._k % (self.max_delay + 1)] = vals
-                    lag = (self._k - self.delay) % (self.max_delay + 1)
-                    ext[0, : len(vals)] = self._buf[lag, np.arange(len(vals))]
-                else:
-                    ext[0, : len(vals)] = vals
+            cat.read_sensors(self._sens)
+            self._buf[self._k % L] = self._sens[idx] * scale
+            ext[0, : len(idx)] = self._buf[(self._k - self.delay) % L, cols]
             if adv(self.Y, self.t_ms, self.h, self.substeps, self.method, tup, ext, self.work, self.status):
-                i = int(self.status[0])
-                raise NumericError(f"network state '{cn.state_names[i]}' became non-finite at t = "
-                                   f"{self.t_ms / 1000:.3f} s", time_ms=self.t_ms, variable=cn.state_names[i])
+                self._raise_nonfinite()
             self.t_ms += self.dt_ms
             outs(self.t_ms, self.Y[0], 0, tup, self.out)
             self.u[driven] = self.out[mn[driven]]

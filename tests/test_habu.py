@@ -60,7 +60,7 @@ def suspended():
     from neurodsl.analysis.loop import loop_summary
     from neurodsl.coupling import ClosedLoop
 
-    loop = ClosedLoop(SPEC, task="suspended", method="exp_euler")
+    loop = ClosedLoop(SPEC, task="suspended")  # the spec's integrator (RK4, 1 ms)
     r = loop.run(8.0)
     return r, loop_summary(r.t, r.outputs, r.names, r.sensor_names, r.sensors, r.meta, transient=3.0)
 

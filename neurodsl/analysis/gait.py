@@ -132,14 +132,23 @@ def gait_summary(t: np.ndarray, sensors: dict[str, np.ndarray], stance: dict[str
     pitch = np.degrees(np.asarray(sensors.get("torso.pitch", np.zeros_like(t))))
     k0 = min(len(t) - 1, int(np.searchsorted(t, t[0] + 0.5)))
     z0 = float(z[k0]) if len(z) else 0.0
-    bad = (z < fall_height_fraction * z0) | (np.abs(roll) > fall_angle_deg) | (np.abs(pitch) > fall_angle_deg)
+    low = z < fall_height_fraction * z0
+    rolled = np.abs(roll) > fall_angle_deg
+    pitched = np.abs(pitch) > fall_angle_deg
+    bad = low | rolled | pitched
     bad[:k0] = False
-    fall_t = float(t[np.argmax(bad)]) if bad.any() else None
-    out["fall"] = {"time_s": fall_t, "torso_height_start_m": z0,
+    fall_t, cause = None, None
+    if bad.any():
+        i = int(np.argmax(bad))
+        fall_t = float(t[i])
+        cause = ("torso too low (collapse)" if low[i] else "rolled over" if rolled[i] else "pitched over")
+    out["fall"] = {"time_s": fall_t, "cause": cause, "torso_height_start_m": z0,
                    "criteria": f"z < {fall_height_fraction} z(0.5 s) or |roll|,|pitch| > {fall_angle_deg} deg"}
     t_end = fall_t if fall_t is not None else float(t[-1])
-    # speed
+    # speed (after the transient; a run that falls earlier is measured from 0.5 s to the fall)
     x = np.asarray(sensors.get("torso.x", np.zeros_like(t)))
+    if t[0] + transient >= t_end:
+        transient = min(0.5, max(0.0, t_end - t[0]))
     keep = (t >= t[0] + transient) & (t <= t_end)
     if keep.sum() > 2:
         dur = t[keep][-1] - t[keep][0]
@@ -168,11 +177,13 @@ def gait_summary(t: np.ndarray, sensors: dict[str, np.ndarray], stance: dict[str
         st = lo - td
         # swing: lift-off to the next touchdown
         sw = td[1:] - lo[:-1] if td.size > 1 else np.array([])
+        # duty factor per complete cycle (touchdown to the next touchdown)
+        duty = (st[:-1] / cyc) if cyc.size else np.array([])
         legs[leg] = {
             "steps": int(td.size), "period_s": per,
-            "stance_s": float(np.mean(st)) if st.size else None,
+            "stance_s": float(np.mean(st[:-1])) if cyc.size else None,
             "swing_s": float(np.mean(sw)) if sw.size else None,
-            "duty_factor": float(np.mean(st) / per) if (st.size and per) else None,
+            "duty_factor": float(np.mean(duty)) if duty.size else None,
         }
         if per:
             periods.append(per)
