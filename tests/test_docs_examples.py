@@ -4,7 +4,8 @@
   if it has populations, compile and run 200 ms with finite outputs;
 * ``# file: NAME.yaml``: the same, and the block is saved as NAME.yaml in a scratch folder
   shared, in order, by the blocks of the same page (later blocks may include it);
-* ``# not-a-network``: a fragment; it must be valid YAML;
+* ``# not-a-network``: a fragment; it must be valid YAML (and if its keys are top-level sections,
+  they must have the right structure: no unknown keys, right types);
 * ``# expect-error: TEXT``: must fail validation with a message containing TEXT.
 
 Markers are read from the block's leading comment lines.  Also here: the examples folder, the
@@ -114,7 +115,12 @@ def test_convention_is_stated_at_the_top_of_the_reference():
 @pytest.mark.parametrize("block", ALL_BLOCKS, ids=[b.id for b in ALL_BLOCKS])
 def test_yaml_block(block: Block, tmp_path: Path):
     if block.not_network:
-        load_yaml_text(block.text, block.id)  # valid YAML, nothing more
+        doc = load_yaml_text(block.text, block.id)  # valid YAML ...
+        from neurodsl.spec.schema import NetworkSpec
+        from neurodsl.validation import validate_document
+
+        if isinstance(doc.data, dict) and set(doc.data) <= set(NetworkSpec.model_fields):
+            validate_document(doc, NetworkSpec)  # ... and, if it is made of sections, well-formed ones
         return
     path = _materialise(block, tmp_path)
     if block.expect_error is not None:
