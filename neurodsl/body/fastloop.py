@@ -292,6 +292,10 @@ class FastCat:
     def n_sensors(self) -> int:
         return self.layout.n
 
+    def muscle_index(self, names, where: Where = None) -> np.ndarray:
+        """Indices of muscle names (``"LH.IP"``) in the excitation vector (for ``motors``)."""
+        return self.muscles.index(names, where)
+
     def sensor_index(self, names, where: Where = None) -> np.ndarray:
         """Indices of sensor names in the flat vector (cached; located did-you-mean errors)."""
         return self.layout.resolve(names, where)

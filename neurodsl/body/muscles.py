@@ -214,6 +214,53 @@ class MuscleModel:
     def lam(self) -> np.ndarray:
         return self.P[4]
 
+    _PARAM_ROWS = {"F_max": 0, "k_stiff": 2, "l_eq": 3, "lambda": 4, "lam": 4}
+
+    def index(self, names, where=None) -> np.ndarray:
+        """Indices of muscle names (``"LH.IP"``) in the flat order; located did-you-mean errors
+        (``where`` as in :func:`neurodsl.body.sensors.resolve_sensors`)."""
+        from ..errors import SpecError, did_you_mean
+        from .sensors import _locate
+
+        pos = {n: i for i, n in enumerate(self.names)}
+        names = list(names)
+        diags, out = [], np.empty(len(names), dtype=np.intp)
+        for k, n in enumerate(names):
+            i = pos.get(n)
+            if i is None:
+                diags.append(_locate(where, k, n, f"unknown muscle '{n}'" + did_you_mean(n, self.names)
+                                     + " (muscles are <leg>.<name>, e.g. LH.IP)"))
+                i = -1
+            out[k] = i
+        if diags:
+            raise SpecError(diags)
+        return out
+
+    def set_params(self, pattern: str, where=None, **values: float) -> np.ndarray:
+        """Set ``F_max``, ``L_opt``, ``k_stiff``, ``l_eq`` or ``lambda`` of every muscle whose name
+        matches the shell pattern (``"*"``, ``"*.IP"``, ``"LH.*"``, ``"LH.IP"``); returns the
+        indices.  A pattern matching nothing or an unknown parameter is a :class:`SpecError`."""
+        import fnmatch
+
+        from ..errors import SpecError, did_you_mean
+        from .sensors import _locate
+
+        idx = np.array([i for i, n in enumerate(self.names) if fnmatch.fnmatchcase(n, pattern)],
+                       dtype=np.intp)
+        if idx.size == 0:
+            raise SpecError(_locate(where, 0, pattern, f"no muscle matches '{pattern}'"
+                                    + did_you_mean(pattern, self.names)))
+        for key, val in values.items():
+            if key == "L_opt":
+                self.P[1, idx] = 1.0 / float(val)
+            elif key in self._PARAM_ROWS:
+                self.P[self._PARAM_ROWS[key], idx] = float(val)
+            else:
+                raise SpecError(_locate(where, 0, key, f"unknown muscle parameter '{key}'"
+                                        + did_you_mean(key, ["F_max", "L_opt", "k_stiff", "l_eq",
+                                                             "lambda"])))
+        return idx
+
     def reset(self, activation: float | np.ndarray = 0.0) -> None:
         self.act[:] = activation
         self.u[:] = activation

@@ -89,3 +89,22 @@ def test_activation_dynamics(spec):
     mm0.step(L, V, c)
     assert np.all((mm0.act >= 0) & (mm0.act <= 1))
     assert mm0.act[mm0.n // 2] == pytest.approx(np.clip(np.linspace(-1, 2, mm0.n), 0, 1)[mm0.n // 2])
+
+
+def test_muscle_index_and_set_params(spec):
+    from neurodsl.errors import SpecError
+    mm = MuscleModel(spec)
+    assert list(mm.index(["LH.IP", "RF.TRI"])) == [12, 11]
+    with pytest.raises(SpecError, match="unknown muscle 'LH.IPP'; did you mean 'LH.IP'"):
+        mm.index(["LH.IPP"], where=("net.yaml", 3, 4, ("motors", "Mn1")))
+    idx = mm.set_params("*.IP", F_max=80.0)
+    assert [mm.names[i] for i in idx] == ["LH.IP", "RH.IP"]
+    assert np.all(mm.F_max[idx] == 80.0)
+    mm.set_params("*", k_stiff=0.3, l_eq=0.95, **{"lambda": 1.2})
+    assert np.all(mm.k_stiff == 0.3) and np.all(mm.l_eq == 0.95) and np.all(mm.lam == 1.2)
+    mm.set_params("LH.*", L_opt=0.1)
+    assert np.allclose(mm.L_opt[12:18], 0.1)
+    with pytest.raises(SpecError, match="no muscle matches"):
+        mm.set_params("XX.*", F_max=1.0)
+    with pytest.raises(SpecError, match="did you mean 'k_stiff'"):
+        mm.set_params("*", k_stif=1.0)
