@@ -97,12 +97,37 @@ def _parse_params(items: list[str]) -> dict:
     return out
 
 
+def _excitation_arg(text: str):
+    """A number, 'random', or a per-step excitation array from .npy / .csv (played back)."""
+    if text == "random":
+        return text
+    try:
+        return float(text)
+    except ValueError:
+        pass
+    import numpy as np
+
+    from ..errors import SpecError
+    p = Path(text)
+    if not p.exists():
+        raise SpecError(f"--excitation: not a number, 'random' or an existing file: {text}")
+    arr = np.load(p) if p.suffix == ".npy" else np.loadtxt(p, delimiter=",", ndmin=2)
+    if arr.ndim != 2 or arr.shape[1] != 24:
+        raise SpecError(f"{p}: excitation array must have shape (steps, 24), not {arr.shape}")
+
+    def play(t, _sensors, arr=arr):
+        return arr[min(int(round(t / 1e-3)), len(arr) - 1)]
+    return play
+
+
 def register(app: typer.Typer) -> None:
     @app.command("body")
     def body_cmd(
         bodyspec: Path = typer.Argument(..., help="body spec, e.g. bodies/cat.yaml"),
         as_json: bool = typer.Option(False, "--json", help="print JSON"),
         mjcf_out: Optional[Path] = typer.Option(None, "--mjcf", help="export MJCF (with assets) here"),
+        task: Optional[str] = typer.Option(None, help="with --mjcf: export the whole scene of a task"),
+        param: List[str] = typer.Option([], "--param", "-p", help="task parameter KEY=VALUE"),
     ):
         """Total mass, segments, joints with ranges, and muscles of a body spec."""
         from .spec import load_body
@@ -112,7 +137,11 @@ def register(app: typer.Typer) -> None:
             from dm_control import mjcf
 
             from .builder import build_mjcf
-            root = build_mjcf(spec, free=True)
+            if task:
+                from .tasks import make_task
+                root = make_task(task, spec, **_parse_params(param)).root_entity.mjcf_model
+            else:
+                root = build_mjcf(spec, free=True)
             out_dir = mjcf_out.parent if str(mjcf_out.parent) else Path(".")
             out_dir.mkdir(parents=True, exist_ok=True)
             mjcf.export_with_assets(root, str(out_dir), out_file_name=mjcf_out.name)
@@ -130,7 +159,9 @@ def register(app: typer.Typer) -> None:
         task: str = typer.Option("flat", help="suspended|flat|slope|step|lateral_step|pendulum"),
         duration: float = typer.Option(2.0, help="simulated seconds"),
         out: Path = typer.Option(Path("cat.mp4"), help=".mp4, .gif or .png"),
-        excitation: str = typer.Option("0.2", help="constant excitation of all muscles, or 'random'"),
+        excitation: str = typer.Option("0.2", help="constant excitation of all muscles, 'random', or "
+                                       "a .npy/.csv file of shape (steps, 24): one row per 1 ms step "
+                                       "(the last row is held)"),
         param: List[str] = typer.Option([], "--param", "-p", help="task parameter KEY=VALUE"),
         fps: float = typer.Option(30.0),
         width: int = typer.Option(640),
@@ -143,7 +174,7 @@ def register(app: typer.Typer) -> None:
         from .spec import load_body
 
         spec = load_body(bodyspec)
-        ex = excitation if excitation == "random" else float(excitation)
+        ex = _excitation_arg(excitation)
         p = render_run(out, body=spec, task=task, duration=duration, excitation=ex, seed=seed,
                        fps=fps, width=width, height=height, camera=camera,
                        task_params=_parse_params(param))

@@ -56,7 +56,7 @@ def test_reset_is_deterministic():
     assert np.array_equal(a, cat.data.qpos)
 
 
-@pytest.mark.parametrize("task", ["flat", "pendulum"])
+@pytest.mark.parametrize("task", ["flat", "pendulum", "suspended", "slope", "step", "lateral_step"])
 def test_same_trajectory_as_composer(task):
     from neurodsl.body.tasks import make_env
     params = {"release_time": 0.05} if task == "pendulum" else {}
@@ -95,3 +95,16 @@ def test_numeric_error_bad_muscle_parameter():
     with pytest.raises(NumericError) as e:
         cat.step()
     assert e.value.variable == "LF.BRA.F_max"
+
+
+def test_get_set_state_replays_exactly():
+    cat = FastCat(task="pendulum", release_time=0.1)
+    cat.set_excitation(np.full(24, 0.25))
+    cat.step(50)
+    st = cat.get_state()
+    cat.step(200)
+    a = cat.data.qpos.copy()
+    cat.set_state(st)
+    cat.set_excitation(np.full(24, 0.25))
+    cat.step(200)
+    assert np.array_equal(a, cat.data.qpos)

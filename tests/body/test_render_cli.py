@@ -71,3 +71,17 @@ def test_cli_render(tmp_path):
     assert _run(["render", BODY, "--task", "step", "--duration", "0.1", "--out",
                  str(out), "--width", "128", "--height", "72", "-p", "height=0.02"]) == 0
     assert out.stat().st_size > 1000
+
+
+def test_cli_render_playback_and_task_export(tmp_path):
+    import numpy as np
+    ex = tmp_path / "u.npy"
+    np.save(ex, np.random.default_rng(0).uniform(0, 0.5, (100, 24)))
+    out = tmp_path / "r.gif"
+    assert _run(["render", BODY, "--duration", "0.1", "--out", str(out), "--width", "96",
+                 "--height", "64", "--excitation", str(ex)]) == 0
+    assert out.stat().st_size > 500
+    assert _run(["body", BODY, "--mjcf", str(tmp_path / "scene.xml"), "--task", "step"]) == 0
+    import mujoco
+    m = mujoco.MjModel.from_xml_path(str(tmp_path / "scene.xml"))
+    assert m.geom("step").size[2] == pytest.approx(0.015)
