@@ -8,7 +8,10 @@
   they must have the right structure: no unknown keys, right types);
 * ``# expect-error: TEXT``: must fail validation with a message containing TEXT.
 
-Markers are read from the block's leading comment lines.  Also here: the examples folder, the
+Markers are read from the block's leading comment lines.  A ```text block whose first line is
+exactly ``$ neurodsl validate FILE...`` shows output that must match what validation reports
+(files from the page's ``# file:`` blocks, else relative to the repository).  Also here: the
+examples folder, the
 tutorial's network (it must be examples/half_centre.yaml and really alternate) and the tutorial's
 commands.
 """
@@ -149,7 +152,54 @@ def test_yaml_block(block: Block, tmp_path: Path):
 
 
 # ------------------------------------------------------------------------------------------------
-# examples/
+# shown `neurodsl validate` output must be what validation reports
+
+VALIDATE_CMD = re.compile(r"^\$ neurodsl validate((?:\s+[^\s#]+)+)\s*$")
+LOCATED = re.compile(r"^\S+\.yaml:\d+:\d+: ")
+
+
+def validate_transcripts(page: Path) -> list[tuple[int, list[str], list[str]]]:
+    out = []
+    lines = page.read_text(encoding="utf-8").splitlines()
+    for i, ln in enumerate(lines):
+        m = FENCE.match(ln)
+        if not m or m.group(2).lower() != "text" or i + 1 >= len(lines):
+            continue
+        c = VALIDATE_CMD.match(lines[i + 1].strip())
+        if not c:
+            continue
+        body = []
+        for nxt in lines[i + 2:]:
+            if re.match(r"^\s*```\s*$", nxt):
+                break
+            body.append(nxt.strip())
+        out.append((i + 2, c.group(1).split(), [b for b in body if LOCATED.match(b)]))
+    return out
+
+
+TRANSCRIPTS = [(p, *t) for p in PAGES for t in validate_transcripts(p)]
+
+
+def test_docs_show_validate_transcripts():
+    assert len(TRANSCRIPTS) >= 2
+
+
+@pytest.mark.parametrize("page, line, files, shown", TRANSCRIPTS,
+                         ids=[f"{t[0].name}:{t[1]}" for t in TRANSCRIPTS])
+def test_validate_transcript_is_accurate(page, line, files, shown, tmp_path, monkeypatch):
+    for b in blocks_of(page):
+        if b.file:
+            (tmp_path / b.file).parent.mkdir(parents=True, exist_ok=True)
+            (tmp_path / b.file).write_text(b.text)
+    base = tmp_path if all((tmp_path / f).exists() for f in files) else ROOT
+    monkeypatch.chdir(base)
+    got = []
+    for f in files:
+        try:
+            build_graph(load_network(Path(f)), warn=False)
+        except SpecError as e:
+            got += [d.format() for d in e.diagnostics]
+    assert shown == got
 
 
 EXAMPLES = sorted((ROOT / "examples").glob("*.yaml"))
