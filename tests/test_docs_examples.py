@@ -285,3 +285,39 @@ def test_tutorial_commands(tmp_path: Path):
     s = json.loads(r.stdout)
     assert 500.0 < s["period_ms"] < 2500.0
     assert abs(s["populations"]["RG-E"]["phase_lag"] - 0.5) < 0.1
+
+
+def _schema_models():
+    import typing
+
+    from pydantic import BaseModel
+
+    from neurodsl.spec.schema import NetworkSpec
+
+    seen: dict[str, type] = {}
+
+    def walk(tp):
+        if isinstance(tp, type) and issubclass(tp, BaseModel):
+            if tp.__name__ in seen:
+                return
+            seen[tp.__name__] = tp
+            for f in tp.model_fields.values():
+                walk(f.annotation)
+            return
+        for a in typing.get_args(tp) or ():
+            walk(a)
+
+    walk(NetworkSpec)
+    return seen
+
+
+def test_reference_documents_every_key_of_the_schema():
+    """Every key a network file may contain is named in docs/language.md (as `key`)."""
+    text = (ROOT / "docs" / "language.md").read_text()
+    missing = []
+    for name, model in sorted(_schema_models().items()):
+        for key, f in model.model_fields.items():
+            k = f.alias or key
+            if f"`{k}`" not in text and f"`{k}:" not in text:
+                missing.append(f"{name}.{k}")
+    assert not missing, "keys not documented in docs/language.md: " + ", ".join(missing)
