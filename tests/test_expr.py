@@ -533,3 +533,13 @@ def test_derivative_of_modulo_in_the_divisor():
         h = 1e-6
         num = (float(evaluate(e, {"x": x + h})) - float(evaluate(e, {"x": x - h}))) / (2 * h)
         assert float(evaluate(diff(e, "x"), {"x": x})) == pytest.approx(num, rel=1e-4)
+
+
+def test_to_text_round_trips_non_finite_constants():
+    for v in (math.inf, -math.inf):
+        e = Bin("*", Num(v), Sym("x"))
+        assert parse_expr(to_text(e)) == e
+    t = to_text(Bin("*", Num(math.nan), Sym("x")))
+    back = parse_expr(t)
+    assert math.isnan(float(evaluate(back, {"x": 1.0})))
+    assert to_text(back) == t
