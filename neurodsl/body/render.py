@@ -29,9 +29,14 @@ def ensure_gl(default: str = "egl") -> str:
 
 
 class Recorder:
-    """Renders frames of a (model, data) pair with ``mujoco.Renderer``."""
+    """Renders frames of a (model, data) pair with ``mujoco.Renderer``.
 
-    def __init__(self, model, width: int = 640, height: int = 360, camera: str = "cat/track"):
+    With ``stream_to`` (an ``.mp4`` or ``.gif`` path) frames go straight to the encoder (constant
+    memory for long runs); otherwise they are kept in :attr:`frames` until :meth:`write`.
+    """
+
+    def __init__(self, model, width: int = 640, height: int = 360, camera: str = "cat/track",
+                 stream_to: str | Path | None = None, fps: float = 30):
         ensure_gl()
         import mujoco
 
@@ -41,31 +46,51 @@ class Recorder:
         self.option = mujoco.MjvOption()
         self.option.flags[mujoco.mjtVisFlag.mjVIS_TENDON] = True
         self.frames: list[np.ndarray] = []
+        self._writer = None
+        self.path = None
+        if stream_to is not None:
+            self.path = Path(stream_to)
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._writer = _open_writer(self.path, fps)
 
     def frame(self, data) -> np.ndarray:
         self.renderer.update_scene(data, camera=self.camera, scene_option=self.option)
         img = self.renderer.render()
-        self.frames.append(img.copy())
+        if self._writer is not None:
+            self._writer.append_data(img)
+        else:
+            self.frames.append(img.copy())
         return img
 
     def write(self, path: str | Path, fps: float = 30) -> Path:
+        """Write the kept frames: ``.mp4``/``.gif`` video, or ``.png``/``.jpg`` (the last frame)."""
         import imageio.v2 as imageio
 
         p = Path(path)
         p.parent.mkdir(parents=True, exist_ok=True)
-        if p.suffix.lower() == ".gif":
-            imageio.mimsave(p, self.frames, duration=1.0 / fps, loop=0)
-        elif p.suffix.lower() in (".png", ".jpg", ".jpeg"):
+        if p.suffix.lower() in (".png", ".jpg", ".jpeg"):
             imageio.imwrite(p, self.frames[-1])
-        else:
-            with imageio.get_writer(p, fps=fps, codec="libx264", quality=7,
-                                    macro_block_size=8) as w:
-                for f in self.frames:
-                    w.append_data(f)
+            return p
+        with _open_writer(p, fps) as w:
+            for f in self.frames:
+                w.append_data(f)
         return p
 
-    def close(self) -> None:
+    def close(self) -> Path | None:
+        """Finish a streamed video and free the renderer; returns the streamed path."""
+        if self._writer is not None:
+            self._writer.close()
+            self._writer = None
         self.renderer.close()
+        return self.path
+
+
+def _open_writer(p: Path, fps: float):
+    import imageio.v2 as imageio
+
+    if p.suffix.lower() == ".gif":
+        return imageio.get_writer(p, mode="I", duration=1.0 / fps, loop=0)
+    return imageio.get_writer(p, fps=fps, codec="libx264", quality=7, macro_block_size=8)
 
 
 def render_run(out: str | Path, *, body=None, task: str = "flat", duration: float = 2.0,
@@ -75,35 +100,40 @@ def render_run(out: str | Path, *, body=None, task: str = "flat", duration: floa
     """Run the cat (:class:`FastCat`) and write a video (``.mp4``/``.gif``) or a ``.png``.
 
     ``excitation``: a constant, a (24,) vector, ``"random"`` (a new uniform [0, 0.5] draw every
-    100 ms) or a callable ``f(t, sensors) -> (24,)``.
+    100 ms) or a callable ``f(t, sensors) -> (24,)``.  A ``.png`` shows the final state.
     """
     ensure_gl()
     from .fastloop import FastCat
 
+    out = Path(out)
+    still = out.suffix.lower() in (".png", ".jpg", ".jpeg")
+    if isinstance(excitation, str) and excitation != "random":
+        raise ValueError("excitation must be a number, a vector, 'random' or a callable")
     cat = FastCat(body, task, **(task_params or {}))
-    rec = Recorder(cat.model, width, height, camera)
+    every = max(1, int(round(1.0 / (fps * cat.dt))))
+    rec = Recorder(cat.model, width, height, camera, stream_to=None if still else out,
+                   fps=1.0 / (every * cat.dt))
     rng = np.random.default_rng(seed)
     s = np.empty(cat.n_sensors)
     n_steps = int(round(duration / cat.dt))
-    every = max(1, int(round(1.0 / (fps * cat.dt))))
     u = np.zeros(cat.n_muscles)
     for k in range(n_steps):
         if callable(excitation):
             u[:] = excitation(cat.time, cat.read_sensors(s))
         elif isinstance(excitation, str):
-            if excitation != "random":
-                raise ValueError("excitation must be a number, a vector, 'random' or a callable")
             if k % 100 == 0:
                 u[:] = rng.uniform(0.0, 0.5, cat.n_muscles)
         else:
             u[:] = excitation if excitation is not None else 0.0
         cat.set_excitation(u)
         cat.step()
-        if k % every == 0:
+        if not still and k % every == 0:
             rec.frame(cat.data)
-    p = rec.write(out, fps=1.0 / (every * cat.dt))
+    if still:
+        rec.frame(cat.data)
+        rec.write(out)
     rec.close()
-    return p
+    return out
 
 
 def snapshot(out: str | Path, *, body=None, task: str = "flat", settle: float = 0.5,
