@@ -91,6 +91,31 @@ variables:
   k_stiff: {value: 0.05, min: 0.0, max: 0.5, description: passive stiffness gain of every muscle}
   l_eq: {value: 0.95, min: 0.7, max: 1.3, description: passive equilibrium length (l/L_opt)}
   lam: {value: 1.0, min: 0.3, max: 2.0, description: muscle output gain lambda}
+  # per muscle (default: the common values above)
+  ks_BRC: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_BRC: {value: l_eq, min: 0.7, max: 1.3}
+  ks_SVT: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_SVT: {value: l_eq, min: 0.7, max: 1.3}
+  ks_SSP: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_SSP: {value: l_eq, min: 0.7, max: 1.3}
+  ks_BRA: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_BRA: {value: l_eq, min: 0.7, max: 1.3}
+  ks_BB: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_BB: {value: l_eq, min: 0.7, max: 1.3}
+  ks_TRI: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_TRI: {value: l_eq, min: 0.7, max: 1.3}
+  ks_IP: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_IP: {value: l_eq, min: 0.7, max: 1.3}
+  ks_BFA: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_BFA: {value: l_eq, min: 0.7, max: 1.3}
+  ks_VA: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_VA: {value: l_eq, min: 0.7, max: 1.3}
+  ks_TA: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_TA: {value: l_eq, min: 0.7, max: 1.3}
+  ks_BFP: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_BFP: {value: l_eq, min: 0.7, max: 1.3}
+  ks_GA: {value: k_stiff, min: 0.0, max: 0.5}
+  leq_GA: {value: l_eq, min: 0.7, max: 1.3}
 
 circuits:
   leg:
@@ -281,7 +306,19 @@ synapses:
 body:
   spec: ../bodies/cat.yaml
   muscles:
-    "*": {k_stiff: k_stiff, l_eq: l_eq, lambda: lam}
+    "*": {lambda: lam}
+    "*.BRC": {k_stiff: ks_BRC, l_eq: leq_BRC}
+    "*.SVT": {k_stiff: ks_SVT, l_eq: leq_SVT}
+    "*.SSP": {k_stiff: ks_SSP, l_eq: leq_SSP}
+    "*.BRA": {k_stiff: ks_BRA, l_eq: leq_BRA}
+    "*.BB": {k_stiff: ks_BB, l_eq: leq_BB}
+    "*.TRI": {k_stiff: ks_TRI, l_eq: leq_TRI}
+    "*.IP": {k_stiff: ks_IP, l_eq: leq_IP}
+    "*.BFA": {k_stiff: ks_BFA, l_eq: leq_BFA}
+    "*.VA": {k_stiff: ks_VA, l_eq: leq_VA}
+    "*.TA": {k_stiff: ks_TA, l_eq: leq_TA}
+    "*.BFP": {k_stiff: ks_BFP, l_eq: leq_BFP}
+    "*.GA": {k_stiff: ks_GA, l_eq: leq_GA}
 
 monitors:
   - {populations: all, variables: [V], every: 1 ms}

@@ -32,7 +32,7 @@ from .model import ModelIR
 
 __all__ = ["generate_module", "load_kernels", "cache_dir"]
 
-KERNEL_VERSION = "8"
+KERNEL_VERSION = "9"
 
 
 def cache_dir() -> Path:
@@ -186,7 +186,7 @@ def table_value(tab_t, tab_v, tab_n, tab_hold, b, j, t):
 
 
 @njit(cache=True)
-def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, want_lin=True):
+def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, want_lin=True, fresh_fb=True):
     (P, W, syn_src, syn_tgt, syn_ch, tab_t, tab_v, tab_n, tab_hold, drv_tab, dg_drv, dg_tgt,
      dg_ch, DG, u_tab, u_ext, FP, fbt_path, fbt_tgt, fbt_ch, FW, layout) = net
     Pb = P[b]
@@ -199,12 +199,13 @@ def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, want_lin=True):
     for e in range(dg_drv.shape[0]):
         G[dg_ch[e], dg_tgt[e]] += DG[b, e] * dv[dg_drv[e]]
     if u.shape[0] > 0:
-        for j in range(u.shape[0]):
-            if u_ext[j] >= 0:
-                u[j] = ext[b, u_ext[j]]
-            else:
-                u[j] = table_value(tab_t, tab_v, tab_n, tab_hold, b, u_tab[j], t)
-        transforms(t, u, FP[b], fbv)
+        if fresh_fb:
+            for j in range(u.shape[0]):
+                if u_ext[j] >= 0:
+                    u[j] = ext[b, u_ext[j]]
+                else:
+                    u[j] = table_value(tab_t, tab_v, tab_n, tab_hold, b, u_tab[j], t)
+            transforms(t, u, FP[b], fbv)
         for e in range(fbt_path.shape[0]):
             G[fbt_ch[e], fbt_tgt[e]] += FW[b, e] * fbv[fbt_path[e]]
     derivs(t, yb, Pb, G, dydt, lin, want_lin, layout)
@@ -230,20 +231,20 @@ def step_member(yb, t, h, nsub, method, b, net, ext, work):
             evaluate(t, yb, b, net, ext, out, G, k1, lin, u, fbv, dv, False)
             for i in range(S):
                 ys[i] = yb[i] + 0.5 * h * k1[i]
-            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k2, lin, u, fbv, dv, False)
+            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k2, lin, u, fbv, dv, False, False)
             for i in range(S):
                 ys[i] = yb[i] + 0.5 * h * k2[i]
-            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k3, lin, u, fbv, dv, False)
+            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k3, lin, u, fbv, dv, False, False)
             for i in range(S):
                 ys[i] = yb[i] + h * k3[i]
-            evaluate(t + h, ys, b, net, ext, out, G, k4, lin, u, fbv, dv, False)
+            evaluate(t + h, ys, b, net, ext, out, G, k4, lin, u, fbv, dv, False, False)
             for i in range(S):
                 yb[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
         elif method == 3:  # exponential midpoint (2nd order): linearise at the half step
             evaluate(t, yb, b, net, ext, out, G, k1, lin, u, fbv, dv)
             for i in range(S):
                 ys[i] = yb[i] + 0.5 * h * k1[i] * _phi(lin[i] * 0.5 * h)
-            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k2, lin, u, fbv, dv)
+            evaluate(t + 0.5 * h, ys, b, net, ext, out, G, k2, lin, u, fbv, dv, True, False)
             for i in range(S):
                 yb[i] += h * _phi(lin[i] * h) * (k2[i] + lin[i] * (ys[i] - yb[i]))
         else:  # forward Euler

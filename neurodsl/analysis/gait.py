@@ -12,8 +12,8 @@ Definitions (all documented thresholds are arguments):
   pace φ ≈ 0, lateral-sequence walk 0 < φ < 0.5, trot φ ≈ 0.5, diagonal-sequence walk 0.5 < φ < 1.
   A gait is asymmetric when the left-right lag of a girdle is far from 0.5: bound when both girdles'
   left-right lags are ≈ 0, gallop otherwise.
-* **Fall**: the first time the torso height drops below ``fall_height_fraction`` of its height at
-  the end of the first 0.5 s, or |roll| or |pitch| exceeds ``fall_angle_deg``.
+* **Fall**: the first time the torso height drops below ``fall_height_fraction`` of its highest
+  position in the first 0.5 s, or |roll| or |pitch| exceeds ``fall_angle_deg``.
 """
 
 from __future__ import annotations
@@ -130,20 +130,21 @@ def gait_summary(t: np.ndarray, sensors: dict[str, np.ndarray], stance: dict[str
     z = np.asarray(sensors.get("torso.z", np.zeros_like(t)))
     roll = np.degrees(np.asarray(sensors.get("torso.roll", np.zeros_like(t))))
     pitch = np.degrees(np.asarray(sensors.get("torso.pitch", np.zeros_like(t))))
+    # reference height: the highest torso position in the first 0.5 s (the start, before any sag)
     k0 = min(len(t) - 1, int(np.searchsorted(t, t[0] + 0.5)))
-    z0 = float(z[k0]) if len(z) else 0.0
+    z0 = float(np.max(z[: k0 + 1])) if len(z) else 0.0
     low = z < fall_height_fraction * z0
     rolled = np.abs(roll) > fall_angle_deg
     pitched = np.abs(pitch) > fall_angle_deg
     bad = low | rolled | pitched
-    bad[:k0] = False
+    bad[:1] = False
     fall_t, cause = None, None
     if bad.any():
         i = int(np.argmax(bad))
         fall_t = float(t[i])
         cause = ("torso too low (collapse)" if low[i] else "rolled over" if rolled[i] else "pitched over")
     out["fall"] = {"time_s": fall_t, "cause": cause, "torso_height_start_m": z0,
-                   "criteria": f"z < {fall_height_fraction} z(0.5 s) or |roll|,|pitch| > {fall_angle_deg} deg"}
+                   "criteria": f"z < {fall_height_fraction} max z(t < 0.5 s) or |roll|,|pitch| > {fall_angle_deg} deg"}
     t_end = fall_t if fall_t is not None else float(t[-1])
     # speed (after the transient; a run that falls earlier is measured from 0.5 s to the fall)
     x = np.asarray(sensors.get("torso.x", np.zeros_like(t)))
