@@ -1,0 +1,56 @@
+"""``neurodsl tune``: registered on the main app by ``register(app)``.
+
+    neurodsl tune tunes/habu_flat.yaml --out runs/tune1 [--workers 2] [--scheduler tcp://host:8786]
+                  [--generations 40]
+    neurodsl tune --resume runs/tune1 [--generations 60]      # continue after a kill
+    neurodsl tune --apply runs/tune1 --to networks/habu_tuned.yaml   # best values into a spec copy
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+__all__ = ["register"]
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("tune")
+    def tune_cmd(
+        tunespec: Optional[Path] = typer.Argument(None, help="tuning spec, e.g. tunes/habu_flat.yaml"),
+        out: Optional[Path] = typer.Option(None, "--out", "-o", help="tuning directory to write"),
+        resume: Optional[Path] = typer.Option(None, "--resume", help="continue the run in this directory"),
+        workers: Optional[int] = typer.Option(None, "--workers", "-j", help="local worker processes (default: all cores)"),
+        scheduler: Optional[str] = typer.Option(None, "--scheduler", help="dask.distributed scheduler address"),
+        generations: Optional[int] = typer.Option(None, "--generations", "-g", help="generations in all (default: the spec's)"),
+        apply: Optional[Path] = typer.Option(None, "--apply", help="tuning directory whose best values to write ..."),
+        to: Optional[Path] = typer.Option(None, "--to", help="... into this copy of its network spec"),
+        progress: bool = typer.Option(True, help="show a progress bar"),
+    ) -> None:
+        """Tune named variables of a network with the paper's GA (or CMA-ES); checkpointed, resumable."""
+        from ..errors import SpecError
+        from .run import apply_to_spec, load_checkpoint, resume_tuning, run_tuning
+
+        if apply is not None:
+            if to is None:
+                raise SpecError("--apply needs --to FILE (the copy of the network spec to write)")
+            ck = load_checkpoint(apply)
+            p = apply_to_spec(ck["network_path"], apply, to)
+            typer.echo(f"wrote {p} with the best values of {apply} (fitness {ck['best_fitness']:.4g})")
+            return
+        show = progress and sys.stderr.isatty()
+        if resume is not None:
+            if tunespec is not None:
+                raise SpecError("give either a tuning spec (with --out) or --resume DIR, not both")
+            res = resume_tuning(resume, generations=generations, workers=workers, scheduler=scheduler, progress=show)
+        else:
+            if tunespec is None or out is None:
+                raise SpecError("usage: neurodsl tune TUNESPEC --out DIR  (or: neurodsl tune --resume DIR)")
+            res = run_tuning(tunespec, out, workers=workers, scheduler=scheduler, generations=generations,
+                             progress=show)
+        h = res.history[-1] if res.history else {}
+        typer.echo(f"{res.generations} generations; best fitness {res.best_fitness:.4g} "
+                   f"(last generation: mean {h.get('mean')}, {h.get('failed', 0)} failed); wrote {res.out_dir}/best.yaml")

@@ -1,0 +1,212 @@
+"""Evaluating candidates: the function every executor maps, and the per-process cache behind it.
+
+:func:`evaluate_chunk` ``(job, X) -> list[Outcome]`` evaluates the rows of ``X`` (parameter vectors
+in the order of ``job.names``).  Each worker process builds the compiled model once — a
+:class:`~neurodsl.coupling.ClosedLoop` for a body task, a :class:`~neurodsl.compile.CompiledNetwork`
+for the ``network`` task — keeps it in a module-level cache keyed by the job, and per candidate only
+calls ``set_variables`` and ``reset``.  Compilation takes seconds; an evaluation should not.
+
+* body tasks (``flat``, ``slope``...): one closed-loop run per seed of ``evaluation.seeds``
+  (posture noise and neural noise drawn from that seed), stopped at a fall; the per-seed fitness is
+  aggregated by ``mean`` (default) or ``min``.
+* ``network`` task: the whole chunk runs as one batch of the compiled network
+  (:func:`neurodsl.simulate` with a list of variable sets); a batch that blows up is re-run member
+  by member so only the failing candidates fail.
+
+A candidate whose evaluation raises (``NumericError``, any exception) gets ``fitness = NaN`` (the
+worst) and its error text; it never stops the run.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import time
+import traceback
+from dataclasses import asdict, dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+
+from .fitness import combine, loop_terms, period_error
+
+__all__ = ["EvalJob", "Outcome", "evaluate_chunk", "job_from_problem"]
+
+
+@dataclass
+class EvalJob:
+    """What a worker needs to evaluate candidates (small and picklable)."""
+
+    network_path: str
+    names: list[str]
+    fixed: dict[str, float]
+    task: dict
+    evaluation: dict
+    fitness: dict
+
+    @property
+    def key(self) -> str:
+        return hashlib.sha1(json.dumps(asdict(self), sort_keys=True, default=str).encode()).hexdigest()
+
+
+@dataclass
+class Outcome:
+    fitness: float  # NaN: failed
+    terms: list = field(default_factory=list)  # per seed (body) or one dict (network)
+    error: Optional[str] = None
+    wall_s: float = 0.0
+
+
+def job_from_problem(problem) -> EvalJob:
+    return EvalJob(problem.network_path, list(problem.names), dict(problem.fixed), problem.spec.task.model_dump(),
+                   problem.spec.evaluation.model_dump(), problem.fitness.model_dump())
+
+
+_CACHE: dict[str, Any] = {}
+
+
+def _models(job: EvalJob):
+    from .spec import EvaluationSpec, FitnessSpec, TaskSpec
+
+    return TaskSpec(**job.task), EvaluationSpec(**job.evaluation), FitnessSpec(**job.fitness)
+
+
+def _cached(job: EvalJob):
+    k = job.key
+    if k not in _CACHE:
+        _CACHE.clear()
+        task, _, _ = _models(job)
+        if task.name == "network":
+            from ..compile import compile_network
+            from ..spec.resolve import load_network
+
+            _CACHE[k] = compile_network(load_network(job.network_path), job.fixed)
+        else:
+            from ..coupling import ClosedLoop
+
+            loop = ClosedLoop(job.network_path, task=task.name, variables=job.fixed, **task.options)
+            _CACHE[k] = loop
+    return _CACHE[k]
+
+
+def evaluate_chunk(job: EvalJob, X) -> list[Outcome]:
+    """Evaluate each row of ``X``; never raises for a bad candidate."""
+    X = np.atleast_2d(np.asarray(X, float))
+    task, ev, fit = _models(job)
+    try:
+        model = _cached(job)
+    except Exception as e:  # building failed: every candidate fails, with the reason
+        msg = f"building the model failed: {type(e).__name__}: {e}"
+        return [Outcome(math.nan, [], msg) for _ in range(len(X))]
+    if task.name == "network":
+        return _eval_network(model, job, X, task, fit)
+    return [_eval_loop(model, job, x, task, ev, fit) for x in X]
+
+
+def _vars(job: EvalJob, x) -> dict[str, float]:
+    v = dict(job.fixed)
+    v.update({n: float(a) for n, a in zip(job.names, x)})
+    return v
+
+
+def _eval_loop(loop, job, x, task, ev, fit) -> Outcome:
+    w0 = time.perf_counter()
+    try:
+        loop.set_variables(_vars(job, x))
+        per_seed = []
+        for seed in ev.seeds:
+            loop.reset(seed=seed, noise=ev.posture_noise, neural_noise_mV=ev.neural_noise)
+            terms = run_loop_terms(loop, task, fit)
+            terms["fitness"] = combine(terms, fit)
+            terms["seed"] = seed
+            per_seed.append(terms)
+        vals = [d["fitness"] for d in per_seed]
+        f = float(np.mean(vals) if ev.aggregate == "mean" else np.min(vals))
+        if not math.isfinite(f):
+            return Outcome(math.nan, per_seed, "non-finite fitness", time.perf_counter() - w0)
+        return Outcome(f, per_seed, None, time.perf_counter() - w0)
+    except Exception as e:
+        return Outcome(math.nan, [], f"{type(e).__name__}: {e}", time.perf_counter() - w0)
+
+
+def run_loop_terms(loop, task, fit) -> dict:
+    """One closed-loop run from the current (reset) state, sampled every ``task.record_every`` physics
+    steps, stopped at a fall when ``task.stop_on_fall``; returns the fitness terms."""
+    cat = loop.cat
+    names = cat.sensor_names
+    cols = [names.index(n) for n in ("torso.x", "torso.z", "torso.roll", "torso.pitch")]
+    want_power = fit.cost_of_transport is not None
+    if want_power:
+        mus = cat.muscle_names
+        fcols = np.array([names.index(f"{m}.force") for m in mus])
+        vcols = np.array([names.index(f"{m}.velocity") for m in mus])
+    every = int(task.record_every)
+    nsteps = int(round(task.duration * 1000.0 / loop.dt_ms))
+    nrec = nsteps // every + 1
+    buf = np.empty((nrec, 4))
+    power = np.zeros(nrec) if want_power else None
+    s = np.empty(cat.n_sensors)
+    cat.read_sensors(s)
+    buf[0] = s[cols]
+    ts = np.arange(nrec) * every * loop.dt_ms / 1000.0
+    k0 = max(1, int(round(0.5 / (every * loop.dt_ms / 1000.0))))
+    check_every = max(1, int(round(0.1 / (every * loop.dt_ms / 1000.0))))
+    r = 1
+    z_ref = None
+    while r < nrec:
+        loop.step(every)
+        cat.read_sensors(s)
+        buf[r] = s[cols]
+        if want_power:
+            power[r] = float(np.sum(np.abs(s[fcols] * s[vcols])))
+        if r == k0:
+            z_ref = buf[r, 1]
+        r += 1
+        if task.stop_on_fall and z_ref is not None and r % check_every == 0:
+            row = buf[r - 1]
+            if (row[1] < task.fall_height_fraction * z_ref or abs(row[2]) > task.fall_angle
+                    or abs(row[3]) > task.fall_angle):
+                break
+    b = buf[:r]
+    return loop_terms(ts[:r], b[:, 0], b[:, 1], b[:, 2], b[:, 3], fit, task,
+                      None if power is None else power[:r], mass=cat.mass)
+
+
+def _eval_network(cn, job, X, task, fit) -> list[Outcome]:
+    from ..errors import NumericError
+    from ..simulate import simulate
+
+    w0 = time.perf_counter()
+    per = fit.period
+
+    def outcomes(res, members) -> list[Outcome]:
+        out = []
+        for b in members:
+            try:
+                terms = {"period": period_error(res.t, res.output(per.population, b), per.target, per.transient)}
+                f = combine(terms, fit)
+                out.append(Outcome(f, [terms], None, 0.0) if math.isfinite(f)
+                           else Outcome(math.nan, [terms], "non-finite fitness"))
+            except Exception as e:
+                out.append(Outcome(math.nan, [], f"{type(e).__name__}: {e}"))
+        return out
+
+    dur = f"{task.duration} s"
+    try:
+        res = simulate(cn, duration=dur, variables=[_vars(job, x) for x in X])
+        outs = outcomes(res, range(len(X)))
+    except Exception:
+        outs = []
+        for x in X:  # isolate the failing members
+            try:
+                res = simulate(cn, duration=dur, variables=[_vars(job, x)])
+                outs += outcomes(res, [0])
+            except NumericError as e:
+                outs.append(Outcome(math.nan, [], f"NumericError: {e}"))
+            except Exception as e:
+                outs.append(Outcome(math.nan, [], f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=2)}"))
+    wall = (time.perf_counter() - w0) / max(1, len(X))
+    for o in outs:
+        o.wall_s = wall
+    return outs

@@ -1,0 +1,135 @@
+"""Fitness of one evaluation, from the traces of a run (maximised).
+
+``fitness = w_t·t  −  w_v·|v̄ − v*|  −  w_r·mean|roll|  −  w_c·CoT  −  w_p·|T − T*|/T*``
+
+with every weight ≥ 0 and only the terms the tuning spec names:
+
+* **locomotion_time** ``t`` (s) — the paper's fitness: the continuous locomotion duration at a
+  forward speed ≥ ``min_speed`` (0.05 m/s).  Speed is measured in sliding windows of ``window``
+  (0.5 s) of ``torso.x``: ``v(t) = (x(t) − x(t − window)) / window``, sampled every record step.
+  Windows ending before ``settle + window`` are ignored (the cat starts from standstill and is
+  dropped).  A maximal run of consecutive windows at ≥ ``min_speed`` ending at ``t_b`` and starting
+  with the window ending at ``t_a`` covers ``[t_a − window, t_b]``: its duration is
+  ``t_b − t_a + window``.  ``mode: longest`` takes the longest such stretch before the fall (or the end);
+  ``mode: from_start`` only the one starting with the first window considered (the paper's counter
+  that stops when the cat slows down).  A fall ends locomotion: the torso below
+  ``fall_height_fraction`` of its height at 0.5 s, or |roll| or |pitch| above ``fall_angle``.
+* **target_speed** ``|v̄ − v*|`` (m/s), ``v̄`` = mean forward speed from ``settle`` to the fall/end.
+* **roll** mean |torso roll| (rad) over the same interval.
+* **cost_of_transport** ``Σ_muscles ∫ F·|dL/dt| dt / (m g Δx)`` (dimensionless; F and dL/dt
+  sampled every record step, Δx the forward distance, ≥ 1 mm).
+* **period** (``network`` task) ``|T − T*| / T*``, T the mean interval between burst onsets of
+  ``population`` after ``transient``; no rhythm (fewer than 3 bursts) counts as an error of 1.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["fall_time", "locomotion_time", "loop_terms", "combine", "period_error"]
+
+G = 9.81
+
+
+def fall_time(t, z, roll, pitch, height_fraction: float = 0.6, angle: float = np.radians(45.0)) -> float | None:
+    """First time the torso is below ``height_fraction`` × its height at 0.5 s, or |roll|/|pitch| > angle."""
+    t = np.asarray(t, float)
+    if t.size == 0:
+        return None
+    k0 = min(len(t) - 1, int(np.searchsorted(t, t[0] + 0.5)))
+    bad = (np.asarray(z) < height_fraction * z[k0]) | (np.abs(roll) > angle) | (np.abs(pitch) > angle)
+    bad[:k0] = False
+    if bad.any():
+        return float(t[int(np.argmax(bad))])
+    return None
+
+
+def locomotion_time(t, x, t_end: float, min_speed: float = 0.05, window: float = 0.5, settle: float = 0.5,
+                    mode: str = "longest") -> float:
+    """Continuous locomotion time (s) at ≥ ``min_speed`` in sliding windows (see the module doc)."""
+    t, x = np.asarray(t, float), np.asarray(x, float)
+    if t.size < 2:
+        return 0.0
+    dt = float(np.median(np.diff(t)))
+    lag = max(1, int(round(window / dt)))
+    if lag >= len(t):
+        return 0.0
+    te = t[lag:]
+    v = (x[lag:] - x[:-lag]) / (te - t[:-lag])
+    consider = (te >= t[0] + settle + window - 1e-9) & (te <= t_end + 1e-9)
+    ok = (v >= min_speed) & consider
+    idx = np.nonzero(consider)[0]
+    if idx.size == 0:
+        return 0.0
+    best = 0.0
+    i = idx[0]
+    last = idx[-1]
+    while i <= last:
+        if ok[i]:
+            j = i
+            while j + 1 <= last and ok[j + 1]:
+                j += 1
+            best = max(best, te[j] - te[i] + window)
+            if mode == "from_start":
+                return float(min(best, t_end - t[0]))
+            i = j + 1
+        else:
+            if mode == "from_start":
+                return 0.0
+            i += 1
+    return float(min(best, t_end - t[0]))
+
+
+def loop_terms(t, x, z, roll, pitch, fitness, task, power=None, mass: float = 6.0) -> dict:
+    """Every fitness term of a closed-loop run (raw values, before weights)."""
+    ft = fall_time(t, z, roll, pitch, task.fall_height_fraction, task.fall_angle)
+    t_end = ft if ft is not None else float(t[-1])
+    terms: dict = {"fall_time_s": ft, "t_end_s": t_end}
+    loco = fitness.locomotion_time
+    settle = loco.settle if loco is not None else 0.5
+    if loco is not None:
+        terms["locomotion_time"] = locomotion_time(t, x, t_end, loco.min_speed, loco.window, loco.settle, loco.mode)
+    k = (t >= t[0] + settle) & (t <= t_end + 1e-12)
+    if k.sum() >= 2:
+        tk, xk = t[k], x[k]
+        v_mean = float((xk[-1] - xk[0]) / (tk[-1] - tk[0]))
+        dist = float(xk[-1] - xk[0])
+    else:
+        v_mean, dist = 0.0, 0.0
+    terms["speed_mps"] = v_mean
+    if fitness.target_speed is not None:
+        terms["target_speed"] = abs(v_mean - fitness.target_speed.target)
+    if fitness.roll is not None:
+        terms["roll"] = float(np.mean(np.abs(roll[k]))) if k.any() else float(np.pi)
+    if fitness.cost_of_transport is not None:
+        kk = t <= t_end + 1e-12
+        work = float(np.trapezoid(power[kk], t[kk])) if power is not None and kk.sum() >= 2 else 0.0
+        terms["cost_of_transport"] = work / (mass * G * max(dist, 1e-3))
+    return terms
+
+
+def period_error(t_ms, out, target_s: float, transient_s: float) -> float:
+    from ..analysis.rhythm import bursts
+
+    t_ms = np.asarray(t_ms, float)
+    k = t_ms >= t_ms[0] + transient_s * 1000.0
+    on = np.array([b.onset for b in bursts(t_ms[k], np.asarray(out)[k])]) / 1000.0
+    if on.size < 3:
+        return 1.0
+    return float(abs(np.mean(np.diff(on)) - target_s) / target_s)
+
+
+def combine(terms: dict, fitness) -> float:
+    """The weighted fitness from raw terms."""
+    f = 0.0
+    if fitness.locomotion_time is not None:
+        f += fitness.locomotion_time.weight * terms["locomotion_time"]
+    if fitness.target_speed is not None:
+        f -= fitness.target_speed.weight * terms["target_speed"]
+    if fitness.roll is not None:
+        f -= fitness.roll.weight * terms["roll"]
+    if fitness.cost_of_transport is not None:
+        f -= fitness.cost_of_transport.weight * terms["cost_of_transport"]
+    if fitness.period is not None:
+        f -= fitness.period.weight * terms["period"]
+    return float(f)

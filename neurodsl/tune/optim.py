@@ -1,0 +1,252 @@
+"""Optimisers behind one ask/tell interface (maximisation): the paper's real-coded GA and CMA-ES.
+
+Both are deterministic for a seed: generation ``g`` draws from its own child stream
+``numpy.random.SeedSequence(seed, spawn_key=(g,))``, so a run resumed from a checkpoint draws exactly
+what an uninterrupted run would have.  ``state()`` is a picklable snapshot; ``from_state`` restores.
+
+Interface::
+
+    opt = GA(lo, hi, x0, population=300, seed=1)
+    while opt.generation < G:
+        X = opt.ask()                 # (n, d) candidates of this generation
+        known = opt.known()           # fitness already known for some rows (elites), NaN otherwise
+        f = evaluate(X[isnan(known)]) ...
+        opt.tell(X, f)                # NaN = failed evaluation (the worst fitness)
+
+GA (Habu et al. 2019, "Parameter tuning"; equations.md §7):
+
+* initial population of ``population`` individuals near ``x0``: Gaussian (std) or uniform
+  (half-width) of ``spread`` × each parameter's range (or × |x0|), clipped to the bounds; the first
+  individual is ``x0`` itself when ``include_current``;
+* ``elites`` best individuals copied unchanged (their fitness carried over, not re-evaluated);
+* the rest bred in pairs: two parents drawn by roulette wheel on the shifted fitness, crossed with
+  probability ``pair_rate`` (1.0: every pair); each gene crossed with probability ``locus_rate``
+  (BLX-α: each child's gene uniform on ``[lo − αI, hi + αI]``, ``I = |x¹ − x²|``), otherwise child 1
+  inherits parent 1's gene and child 2 parent 2's; children clipped to the bounds.
+* roulette: ``p_i ∝ f_i − min f`` when some fitness is negative, ``∝ f_i`` otherwise (the paper's
+  fitness, a time, is ≥ 0); failed evaluations count as the minimum; all-equal → uniform.
+"""
+
+from __future__ import annotations
+
+import copy
+from typing import Optional
+
+import numpy as np
+
+__all__ = ["Optimizer", "GA", "CMAES", "blx_alpha", "roulette_probabilities", "make_optimizer",
+           "initial_population", "generation_rng"]
+
+
+def generation_rng(seed: int, generation: int) -> np.random.Generator:
+    """The random stream of one generation (child ``generation`` of the run's SeedSequence)."""
+    return np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(generation,))))
+
+
+def roulette_probabilities(f: np.ndarray) -> np.ndarray:
+    """Selection probabilities of a roulette wheel on fitness ``f`` (NaN = failed, the worst)."""
+    f = np.asarray(f, float)
+    ok = np.isfinite(f)
+    if not ok.any():
+        return np.full(len(f), 1.0 / len(f))
+    fmin = f[ok].min()
+    g = np.where(ok, f, fmin)
+    w = g - fmin if fmin < 0 else g
+    s = w.sum()
+    if not np.isfinite(s) or s <= 0:
+        return np.full(len(f), 1.0 / len(f))
+    return w / s
+
+
+def blx_alpha(p1: np.ndarray, p2: np.ndarray, alpha: float, locus_rate: float, rng: np.random.Generator,
+              lo: Optional[np.ndarray] = None, hi: Optional[np.ndarray] = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Two children of parents ``p1``, ``p2``: crossed loci by BLX-α, the rest inherited.
+
+    Returns ``(child1, child2, crossed_mask)``; children are clipped to ``[lo, hi]`` when given."""
+    p1, p2 = np.asarray(p1, float), np.asarray(p2, float)
+    d = p1.size
+    cross = rng.random(d) < locus_rate
+    a, b = np.minimum(p1, p2), np.maximum(p1, p2)
+    I = b - a
+    low, high = a - alpha * I, b + alpha * I
+    u1, u2 = rng.random(d), rng.random(d)
+    c1 = np.where(cross, low + u1 * (high - low), p1)
+    c2 = np.where(cross, low + u2 * (high - low), p2)
+    if lo is not None:
+        c1, c2 = np.clip(c1, lo, hi), np.clip(c2, lo, hi)
+    return c1, c2, cross
+
+
+def initial_population(lo, hi, x0, n: int, rng: np.random.Generator, distribution: str = "gaussian",
+                       spread: float = 0.1, relative_to: str = "range", include_current: bool = True) -> np.ndarray:
+    lo, hi, x0 = (np.asarray(v, float) for v in (lo, hi, x0))
+    scale = spread * ((hi - lo) if relative_to == "range" else np.abs(x0))
+    if distribution == "gaussian":
+        X = x0 + rng.normal(size=(n, x0.size)) * scale
+    else:
+        X = x0 + rng.uniform(-1.0, 1.0, size=(n, x0.size)) * scale
+    X = np.clip(X, lo, hi)
+    if include_current and n:
+        X[0] = x0
+    return X
+
+
+class Optimizer:
+    """ask/tell over a box ``[lo, hi]``; maximises."""
+
+    name = "optimizer"
+    generation: int
+    best_x: Optional[np.ndarray]
+    best_f: float
+
+    def ask(self) -> np.ndarray:  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def known(self) -> np.ndarray:
+        """Fitness already known for the rows of :meth:`ask` (NaN where it must be evaluated)."""
+        return np.full(len(self.ask()), np.nan)
+
+    def tell(self, X: np.ndarray, f: np.ndarray) -> None:  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def _track_best(self, X, f) -> None:
+        f = np.asarray(f, float)
+        if np.isfinite(f).any():
+            i = int(np.nanargmax(np.where(np.isfinite(f), f, -np.inf)))
+            if self.best_x is None or f[i] > self.best_f:
+                self.best_x, self.best_f = np.array(X[i], float), float(f[i])
+
+    def state(self) -> dict:
+        return copy.deepcopy(self.__dict__)
+
+    @classmethod
+    def from_state(cls, state: dict):
+        obj = cls.__new__(cls)
+        obj.__dict__.update(copy.deepcopy(state))
+        return obj
+
+
+class GA(Optimizer):
+    """The paper's real-coded GA with BLX-α (see the module docstring)."""
+
+    name = "ga"
+
+    def __init__(self, lo, hi, x0, population: int = 300, seed: int = 0, elites: int = 2, alpha: float = 0.5,
+                 locus_rate: float = 0.3, pair_rate: float = 1.0, distribution: str = "gaussian",
+                 spread: float = 0.1, relative_to: str = "range", include_current: bool = True):
+        self.lo, self.hi = np.asarray(lo, float), np.asarray(hi, float)
+        self.x0 = np.asarray(x0, float)
+        self.n, self.seed = int(population), int(seed)
+        self.elites = min(int(elites), self.n)
+        self.alpha, self.locus_rate, self.pair_rate = float(alpha), float(locus_rate), float(pair_rate)
+        self.generation = 0
+        self.best_x, self.best_f = None, -np.inf
+        rng = generation_rng(self.seed, 0)
+        self.X = initial_population(self.lo, self.hi, self.x0, self.n, rng, distribution, spread, relative_to,
+                                    include_current)
+        self.F_known = np.full(self.n, np.nan)
+        self.rng_state = rng.bit_generator.state
+
+    def ask(self) -> np.ndarray:
+        return self.X.copy()
+
+    def known(self) -> np.ndarray:
+        return self.F_known.copy()
+
+    def tell(self, X: np.ndarray, f: np.ndarray) -> None:
+        X, f = np.asarray(X, float), np.asarray(f, float)
+        self._track_best(X, f)
+        self.X, self.F_known = self.breed(X, f, generation_rng(self.seed, self.generation + 1))
+        self.generation += 1
+
+    def breed(self, X: np.ndarray, f: np.ndarray, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+        """The next population (and the fitness known for it: the elites') from ``X`` with ``f``."""
+        n, d = self.n, X.shape[1]
+        order = np.argsort(np.where(np.isfinite(f), f, -np.inf), kind="stable")[::-1]
+        new = np.empty((n, d))
+        known = np.full(n, np.nan)
+        k = self.elites
+        new[:k] = X[order[:k]]
+        known[:k] = f[order[:k]]
+        p = roulette_probabilities(f)
+        while k < n:
+            i, j = rng.choice(len(X), size=2, p=p)
+            if rng.random() < self.pair_rate:
+                c1, c2, _ = blx_alpha(X[i], X[j], self.alpha, self.locus_rate, rng, self.lo, self.hi)
+            else:
+                c1, c2 = X[i].copy(), X[j].copy()
+            new[k] = c1
+            k += 1
+            if k < n:
+                new[k] = c2
+                k += 1
+        self.rng_state = rng.bit_generator.state
+        return new, known
+
+
+class _Randn:
+    """CMA-ES's normal sampler bound to the current generation's stream (picklable)."""
+
+    def __init__(self):
+        self.rng = np.random.default_rng(0)
+
+    def __call__(self, *shape):
+        return self.rng.standard_normal(shape)
+
+
+class CMAES(Optimizer):
+    """CMA-ES (``cma`` package) on the box mapped to [0, 1]^d; maximises the fitness."""
+
+    name = "cmaes"
+
+    def __init__(self, lo, hi, x0, population: int = 20, seed: int = 0, sigma0: float = 0.2, **_ignored):
+        import cma
+
+        self.lo, self.hi = np.asarray(lo, float), np.asarray(hi, float)
+        self.n, self.seed = int(population), int(seed)
+        self.generation = 0
+        self.best_x, self.best_f = None, -np.inf
+        self._randn = _Randn()
+        z0 = (np.asarray(x0, float) - self.lo) / (self.hi - self.lo)
+        opts = {"popsize": self.n, "bounds": [0.0, 1.0], "seed": self.seed + 1, "verbose": -9,
+                "randn": self._randn, "verb_log": 0, "verb_disp": 0}
+        self._es = cma.CMAEvolutionStrategy(list(z0), float(sigma0), opts)
+        self._pending = None
+        self.rng_state = None
+
+    def _z_to_x(self, Z):
+        return self.lo + np.asarray(Z) * (self.hi - self.lo)
+
+    def ask(self) -> np.ndarray:
+        if self._pending is None:
+            rng = generation_rng(self.seed, self.generation)
+            self._randn.rng = rng
+            self._pending = np.array(self._es.ask(), float)
+            self.rng_state = rng.bit_generator.state
+        return np.clip(self._z_to_x(self._pending), self.lo, self.hi)
+
+    def tell(self, X: np.ndarray, f: np.ndarray) -> None:
+        if self._pending is None:
+            self.ask()
+        f = np.asarray(f, float)
+        self._track_best(X, f)
+        worst = np.nanmin(f[np.isfinite(f)]) if np.isfinite(f).any() else 0.0
+        loss = -np.where(np.isfinite(f), f, worst - 1.0)
+        self._es.tell(list(self._pending), list(loss))
+        self._pending = None
+        self.generation += 1
+
+
+def make_optimizer(problem) -> Optimizer:
+    """The optimiser a :class:`~neurodsl.tune.spec.TuneProblem` asks for."""
+    o, ini = problem.spec.optimizer, problem.spec.initial
+    if o.method == "ga":
+        return GA(problem.lo, problem.hi, problem.x0, population=o.population, seed=o.seed, elites=o.elites,
+                  alpha=o.alpha, locus_rate=o.locus_rate, pair_rate=o.pair_rate, distribution=ini.distribution,
+                  spread=ini.spread, relative_to=ini.relative_to, include_current=ini.include_current)
+    return CMAES(problem.lo, problem.hi, problem.x0, population=o.population, seed=o.seed, sigma0=o.sigma0)
+
+
+def optimizer_class(name: str) -> type:
+    return {"ga": GA, "cmaes": CMAES}[name]
+

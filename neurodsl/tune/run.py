@@ -1,0 +1,336 @@
+"""A tuning run: generations of ask → evaluate (through an executor) → tell, checkpointed.
+
+Output directory::
+
+    tune.yaml           the tuning spec as given (text)
+    checkpoint.pkl      after every generation, written atomically (temp file + os.replace):
+                        population and fitness of the last finished generation, best so far,
+                        optimiser state (incl. the next population), RNG state, generation number,
+                        spec text, names and bounds, package versions
+    history.json/.csv   best / mean / best-so-far / failures / wall time per generation
+    best.yaml           the best variable values (``variables:`` mapping; fixed overrides included)
+    failures.jsonl      one line per failed evaluation (generation, index, parameters, error)
+    fitness.png         fitness per generation (:func:`neurodsl.tune.plot.plot_tuning`)
+
+:func:`resume_tuning` continues from ``checkpoint.pkl``: the generation that was running when the
+process died is evaluated again from the same population, so a resumed run gives the same result as
+an uninterrupted one with the same seed.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import pickle
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+import numpy as np
+
+from ..errors import SpecError
+from .evaluate import EvalJob, Outcome, evaluate_chunk, job_from_problem
+from .executors import Executor, make_executor
+from .optim import Optimizer, make_optimizer, optimizer_class
+from .spec import TuneProblem, load_tune_spec, load_tune_text
+
+__all__ = ["TuneResult", "run_tuning", "resume_tuning", "load_checkpoint", "write_best", "apply_to_spec",
+           "evaluate_population", "CHECKPOINT"]
+
+CHECKPOINT = "checkpoint.pkl"
+FORMAT = 1
+
+
+@dataclass
+class TuneResult:
+    out_dir: Path
+    names: list[str]
+    best_x: np.ndarray
+    best_fitness: float
+    best_variables: dict[str, float]
+    history: list[dict]
+    generations: int
+    files: list[Path] = field(default_factory=list)
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
+    with open(tmp, "wb") as fh:
+        fh.write(data)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def _json(obj) -> bytes:
+    def default(o):
+        if isinstance(o, np.integer):
+            return int(o)
+        if isinstance(o, np.floating):
+            return None if not math.isfinite(o) else float(o)
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        return str(o)
+
+    def clean(o):
+        if isinstance(o, float) and not math.isfinite(o):
+            return None
+        if isinstance(o, dict):
+            return {k: clean(v) for k, v in o.items()}
+        if isinstance(o, (list, tuple)):
+            return [clean(v) for v in o]
+        return o
+
+    return json.dumps(clean(obj), indent=1, default=default).encode()
+
+
+def _chunks(idx: np.ndarray, workers: int, batched: bool) -> list[np.ndarray]:
+    if len(idx) == 0:
+        return []
+    if batched:  # the network task: one batch per worker
+        k = workers
+    else:  # closed loop: small chunks for load balance, a few per worker
+        k = min(len(idx), workers * 8)
+    return [c for c in np.array_split(idx, k) if len(c)]
+
+
+def evaluate_population(executor: Executor, job: EvalJob, X: np.ndarray, known: np.ndarray | None = None) -> tuple[np.ndarray, list]:
+    """Fitness of every row of ``X`` (rows with a known fitness are not evaluated again)."""
+    known = np.full(len(X), np.nan) if known is None else np.asarray(known, float)
+    need = np.nonzero(np.isnan(known))[0]
+    batched = job.task.get("name") == "network"
+    parts = _chunks(need, executor.workers, batched)
+    results = executor.map(evaluate_chunk, [(job, X[p]) for p in parts])
+    f = known.copy()
+    outcomes: list = [None] * len(X)
+    for p, res in zip(parts, results):
+        for i, o in zip(p, res):
+            f[i] = o.fitness
+            outcomes[i] = o
+    return f, outcomes
+
+
+def _versions() -> dict:
+    from ..simulate import package_versions
+
+    out = package_versions()
+    for p in ("cma", "distributed"):
+        try:
+            from importlib import metadata
+
+            out[p] = metadata.version(p)
+        except Exception:
+            pass
+    return out
+
+
+def load_checkpoint(out_dir: str | Path) -> dict:
+    p = Path(out_dir) / CHECKPOINT
+    if not p.exists():
+        raise SpecError(f"{out_dir}: no {CHECKPOINT} here (not a tuning directory, or no generation finished yet)")
+    with open(p, "rb") as fh:
+        ck = pickle.load(fh)
+    if ck.get("format") != FORMAT:
+        raise SpecError(f"{p}: checkpoint format {ck.get('format')} is not supported (expected {FORMAT})")
+    return ck
+
+
+def run_tuning(spec: str | Path | TuneProblem, out_dir: str | Path, *, workers: int | None = None,
+               scheduler: Any = None, executor: Executor | None = None, generations: int | None = None,
+               progress: bool = True, plot: bool = True,
+               on_generation: Optional[Callable[[int, dict], None]] = None) -> TuneResult:
+    """Run a tuning spec from scratch into ``out_dir`` (which must not hold a run already)."""
+    problem = spec if isinstance(spec, TuneProblem) else load_tune_spec(spec)
+    out = Path(out_dir)
+    if (out / CHECKPOINT).exists():
+        raise SpecError(f"{out}: already holds a tuning run; continue it with 'neurodsl tune --resume {out}' "
+                        "or choose another --out")
+    out.mkdir(parents=True, exist_ok=True)
+    _atomic_write(out / "tune.yaml", problem.text.encode())
+    opt = make_optimizer(problem)
+    G = int(generations or problem.spec.optimizer.generations)
+    return _loop(problem, opt, out, G, [], workers, scheduler, executor, progress, plot, on_generation)
+
+
+def resume_tuning(out_dir: str | Path, *, generations: int | None = None, workers: int | None = None,
+                  scheduler: Any = None, executor: Executor | None = None, progress: bool = True,
+                  plot: bool = True, on_generation: Optional[Callable[[int, dict], None]] = None) -> TuneResult:
+    """Continue the run in ``out_dir`` from its last finished generation (to ``generations`` in all)."""
+    out = Path(out_dir)
+    ck = load_checkpoint(out)
+    problem = load_tune_text(ck["spec_text"], ck["spec_file"], base=ck["spec_base"])
+    if problem.names != ck["names"] or not (np.allclose(problem.lo, ck["lo"]) and np.allclose(problem.hi, ck["hi"])):
+        raise SpecError(f"{out}: the tuning parameters resolve differently now (was the network spec "
+                        f"{problem.network_path} changed?); cannot resume")
+    opt = optimizer_class(ck["optimizer"]).from_state(ck["optimizer_state"])
+    G = int(generations or ck["target_generations"])
+    return _loop(problem, opt, out, G, list(ck["history"]), workers, scheduler, executor, progress, plot,
+                 on_generation)
+
+
+def _loop(problem: TuneProblem, opt: Optimizer, out: Path, G: int, history: list, workers, scheduler,
+          executor, progress: bool, plot: bool, on_generation) -> TuneResult:
+    job = job_from_problem(problem)
+    own = executor is None
+    ex = make_executor(workers, scheduler) if own else executor
+    bar = None
+    try:
+        if progress:
+            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+            bar = Progress(TextColumn("[bold]tune[/] gen"), MofNCompleteColumn(), BarColumn(),
+                           TextColumn("best {task.fields[best]}  mean {task.fields[mean]}"), TimeElapsedColumn())
+            bar.start()
+            task_id = bar.add_task("tune", total=G, completed=opt.generation, best=_fmt(opt.best_f), mean="-")
+        while opt.generation < G:
+            g = opt.generation
+            w0 = time.perf_counter()
+            X = opt.ask()
+            known = opt.known()
+            f, outcomes = evaluate_population(ex, job, X, known)
+            wall = time.perf_counter() - w0
+            failed = [i for i, o in enumerate(outcomes) if o is not None and not math.isfinite(o.fitness)]
+            if failed:
+                with open(out / "failures.jsonl", "a") as fh:
+                    for i in failed:
+                        fh.write(json.dumps({"generation": g, "index": i,
+                                             "parameters": dict(zip(problem.names, map(float, X[i]))),
+                                             "error": outcomes[i].error}) + "\n")
+            opt.tell(X, f)
+            ok = np.isfinite(f)
+            row = {"generation": g, "best": float(np.max(f[ok])) if ok.any() else None,
+                   "mean": float(np.mean(f[ok])) if ok.any() else None,
+                   "best_so_far": opt.best_f if math.isfinite(opt.best_f) else None,
+                   "evaluated": int(np.isnan(known).sum()), "failed": len(failed), "wall_s": wall}
+            history.append(row)
+            _checkpoint(out, problem, opt, X, f, history, G)
+            _write_history(out, history)
+            if opt.best_x is not None:
+                write_best(out, problem, opt.best_x, opt.best_f, g)
+            if bar is not None:
+                bar.update(task_id, completed=opt.generation, best=_fmt(row["best_so_far"]), mean=_fmt(row["mean"]))
+            if on_generation is not None:
+                on_generation(g, row)
+    finally:
+        if bar is not None:
+            bar.stop()
+        if own:
+            ex.close()
+    files = [out / CHECKPOINT, out / "history.json", out / "history.csv", out / "best.yaml"]
+    if plot:
+        from .plot import plot_tuning
+
+        try:
+            files += plot_tuning(out)
+        except Exception:  # a figure must never cost the result
+            pass
+    best = opt.best_x if opt.best_x is not None else problem.x0
+    return TuneResult(out, list(problem.names), np.array(best), float(opt.best_f), problem.as_variables(best),
+                      history, opt.generation, files)
+
+
+def _fmt(x) -> str:
+    return "-" if x is None or not math.isfinite(x) else f"{x:.4g}"
+
+
+def _checkpoint(out: Path, problem: TuneProblem, opt: Optimizer, X, f, history, G: int) -> None:
+    ck = {
+        "format": FORMAT, "generation": opt.generation, "target_generations": G,
+        "population": np.asarray(X), "fitness": np.asarray(f),
+        "best_x": opt.best_x, "best_fitness": opt.best_f,
+        "optimizer": opt.name, "optimizer_state": opt.state(), "rng_state": getattr(opt, "rng_state", None),
+        "seed": problem.spec.optimizer.seed, "names": list(problem.names), "lo": problem.lo, "hi": problem.hi,
+        "x0": problem.x0, "fixed": dict(problem.fixed), "history": history,
+        "spec_text": problem.text, "spec_file": problem.file,
+        "spec_base": problem.base, "network_path": problem.network_path,
+        "versions": _versions(), "written": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+    }
+    _atomic_write(out / CHECKPOINT, pickle.dumps(ck, protocol=pickle.HIGHEST_PROTOCOL))
+
+
+def _write_history(out: Path, history: list) -> None:
+    _atomic_write(out / "history.json", _json(history))
+    buf = io.StringIO()
+    cols = ["generation", "best", "mean", "best_so_far", "evaluated", "failed", "wall_s"]
+    w = csv.writer(buf)
+    w.writerow(cols)
+    for r in history:
+        w.writerow(["" if r.get(c) is None else r.get(c) for c in cols])
+    _atomic_write(out / "history.csv", buf.getvalue().encode())
+
+
+def write_best(out: Path, problem: TuneProblem, x, fitness: float, generation: int) -> Path:
+    """``best.yaml``: the best values as a ``variables:`` mapping (paste into the network spec)."""
+    vals = problem.as_variables(x)
+    lines = [f"# neurodsl tune: best after generation {generation}, fitness {fitness:.6g}",
+             f"# network: {problem.network_path}",
+             "# paste into the network spec's 'variables', apply with 'neurodsl run SPEC --set NAME=VALUE',",
+             "# or write a copy of the spec with neurodsl.tune.apply_to_spec(spec, 'best.yaml', out)",
+             f"fitness: {fitness!r}", f"generation: {generation}", "variables:"]
+    lines += [f"  {k}: {float(v)!r}" for k, v in vals.items()]
+    p = Path(out) / "best.yaml"
+    _atomic_write(p, ("\n".join(lines) + "\n").encode())
+    return p
+
+
+def _values(values) -> dict[str, float]:
+    if isinstance(values, (str, Path)):
+        from ..yamlio import load_yaml
+
+        p = Path(values)
+        if p.is_dir():
+            p = p / "best.yaml"
+        data = load_yaml(p).data
+        values = data.get("variables", data)
+    return {str(k): float(v) for k, v in dict(values).items()}
+
+
+def apply_to_spec(spec: str | Path, values, out: str | Path) -> Path:
+    """Write a copy of network ``spec`` to ``out`` with ``values`` (a mapping, a ``best.yaml`` or a
+    tuning directory) as its variables' values; comments are kept, relative ``include`` and
+    ``body.spec`` paths are rewritten for the new location.  Returns ``out``."""
+    from ruamel.yaml import YAML
+
+    from ..errors import did_you_mean
+
+    src, dst = Path(spec), Path(out)
+    vals = _values(values)
+    y = YAML(typ="rt")
+    y.preserve_quotes = True
+    doc = y.load(src.read_text(encoding="utf-8"))
+    var = doc.get("variables")
+    if var is None:
+        raise SpecError(f"{src}: no 'variables' section to write values into")
+    missing = [k for k in vals if k not in var]
+    if missing:
+        raise SpecError(f"{src}: no variable '{missing[0]}' in this file's 'variables'" + did_you_mean(missing[0], list(var)))
+    for k, v in vals.items():
+        if hasattr(var[k], "keys"):
+            var[k]["value"] = float(v)
+        else:
+            var[k] = float(v)
+
+    def rel(p: str) -> str:
+        if os.path.isabs(p):
+            return p
+        return os.path.relpath((src.resolve().parent / p).resolve(), dst.resolve().parent)
+
+    if doc.get("include") is not None:
+        inc = doc["include"]
+        if isinstance(inc, str):
+            doc["include"] = rel(inc)
+        else:
+            for i, p in enumerate(inc):
+                inc[i] = rel(p)
+    body = doc.get("body")
+    if body is not None and hasattr(body, "keys") and body.get("spec"):
+        body["spec"] = rel(body["spec"])
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    buf = io.StringIO()
+    y.dump(doc, buf)
+    _atomic_write(dst, buf.getvalue().encode())
+    return dst

@@ -1,0 +1,380 @@
+"""The tuning spec (``tunes/*.yaml``): which variables to tune, within what bounds, on which task,
+with which fitness and optimiser.  Loaded like every other neurodsl file: pydantic for the shape,
+then semantic checks; every problem is reported as ``file.yaml:line:col: dotted.path: message``,
+with a did-you-mean for an unknown variable name.
+
+A spec::
+
+    network: ../networks/habu2019_cat.yaml      # relative to this file
+    variables: {w_load: 1.0}                     # fixed overrides (not tuned)
+    parameters:                                  # name (or glob) -> bounds
+      "*": spec                                  # every variable with min and max in the network
+      d: [1.8, 2.4]                              # absolute [lo, hi]
+      lam: ±20 %                                 # relative to the current value (∩ the spec's min/max)
+      k_stiff: {bounds: spec, init: 0.08}        # another start value
+    initial: {distribution: gaussian, spread: 10 %, relative_to: range, include_current: true}
+    optimizer: {method: ga, population: 300, generations: 50, seed: 1, elites: 2, alpha: 0.5,
+                locus_rate: 0.3, pair_rate: 1.0}
+    task: {name: flat, options: {}, duration: 10 s}
+    evaluation: {seeds: [0, 1, 2], posture_noise: 0.02 rad, neural_noise: 1 mV, aggregate: mean}
+    fitness:
+      locomotion_time: {weight: 1, min_speed: 0.05 m/s, window: 0.5 s}
+      target_speed: {weight: 2, target: 0.5 m/s}
+
+``parameters`` may also be ``all`` (every variable that declares both ``min`` and ``max``) or a list
+of names (each with the spec's min/max).  Bare durations are seconds, bare speeds m/s, bare angles
+rad, bare voltages mV.
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Annotated, Any, Literal, Optional, Union
+
+import numpy as np
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+
+from ..errors import Collector, Diagnostic, SpecError, did_you_mean
+from ..units import ANGLE, DIMENSIONLESS, LENGTH, TIME, VOLTAGE, UnitError, parse_quantity
+from ..validation import validate_document
+from ..yamlio import Document, load_yaml, load_yaml_text
+
+__all__ = ["TuneSpec", "TuneProblem", "load_tune_spec", "load_tune_text", "parse_bound", "TASK_NAMES"]
+
+NETWORK_TASK = "network"
+
+
+def _conv(dim, scale: float, what: str):
+    """Bare numbers are taken in the spec's documented unit (``scale`` converts canonical → it)."""
+    def conv(x):
+        if x is None or isinstance(x, bool):
+            return x
+        if isinstance(x, (int, float)):
+            return float(x)
+        try:
+            q = parse_quantity(x)
+        except UnitError as e:
+            raise ValueError(str(e)) from None
+        if q.dim is None:
+            return q.value
+        try:
+            return q.to(dim, what) * scale
+        except UnitError as e:
+            raise ValueError(str(e)) from None
+    return BeforeValidator(conv)
+
+
+Seconds = Annotated[float, _conv(TIME, 1e-3, "a time")]
+Speed = Annotated[float, _conv(LENGTH / TIME, 1e3, "a speed")]
+Angle = Annotated[float, _conv(ANGLE, 1.0, "an angle")]
+MilliVolt = Annotated[float, _conv(VOLTAGE, 1.0, "a voltage")]
+Fraction = Annotated[float, _conv(DIMENSIONLESS, 1.0, "a fraction")]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+
+
+class ParamSpec(_Strict):
+    bounds: Union[str, list[float]] = "spec"
+    init: Optional[float] = None
+
+
+BoundLike = Union[str, list[float], ParamSpec]
+
+
+class InitialSpec(_Strict):
+    """Initial population around the current values (the paper: 'randomly generated near' them)."""
+
+    distribution: Literal["gaussian", "uniform"] = "gaussian"
+    spread: Fraction = Field(0.1, ge=0, description="std (gaussian) or half-width (uniform)")
+    relative_to: Literal["range", "value"] = "range"
+    include_current: bool = True
+
+
+class OptimizerSpec(_Strict):
+    method: Literal["ga", "cmaes"] = "ga"
+    population: int = Field(300, ge=2)
+    generations: int = Field(50, ge=1)
+    seed: int = 0
+    elites: int = Field(2, ge=0)
+    alpha: float = Field(0.5, ge=0, description="BLX-alpha: children in [lo - a I, hi + a I]")
+    locus_rate: Fraction = Field(0.3, ge=0, le=1, description="probability that a gene is crossed")
+    pair_rate: Fraction = Field(1.0, ge=0, le=1, description="probability that a pair is crossed")
+    sigma0: Fraction = Field(0.2, gt=0, description="CMA-ES initial step, fraction of each range")
+
+
+class TaskSpec(_Strict):
+    name: str = "flat"
+    options: dict[str, Any] = Field(default_factory=dict)
+    duration: Seconds = Field(10.0, gt=0)
+    record_every: int = Field(10, ge=1, description="physics steps between samples of the traces")
+    fall_height_fraction: float = Field(0.6, gt=0, lt=1)
+    fall_angle: Angle = Field(math.radians(45.0), gt=0)
+    stop_on_fall: bool = True
+
+
+class EvaluationSpec(_Strict):
+    seeds: list[int] = Field(default_factory=lambda: [0], min_length=1)
+    posture_noise: Angle = Field(0.0, ge=0, description="std of joint-angle perturbations")
+    neural_noise: MilliVolt = Field(0.0, ge=0, description="std of initial membrane potentials")
+    aggregate: Literal["mean", "min"] = "mean"
+
+
+class LocomotionTerm(_Strict):
+    weight: float = Field(1.0, ge=0)
+    min_speed: Speed = 0.05
+    window: Seconds = Field(0.5, gt=0)
+    settle: Seconds = Field(0.5, ge=0, description="windows ending before settle + window are ignored")
+    mode: Literal["longest", "from_start"] = "longest"
+
+
+class TargetSpeedTerm(_Strict):
+    weight: float = Field(1.0, ge=0)
+    target: Speed
+
+
+class RollTerm(_Strict):
+    weight: float = Field(1.0, ge=0)
+
+
+class CotTerm(_Strict):
+    weight: float = Field(1.0, ge=0)
+
+
+class PeriodTerm(_Strict):
+    weight: float = Field(1.0, ge=0)
+    population: str = "RG-F"
+    target: Seconds = Field(gt=0)
+    transient: Seconds = Field(1.0, ge=0)
+
+
+class FitnessSpec(_Strict):
+    locomotion_time: Optional[LocomotionTerm] = None
+    target_speed: Optional[TargetSpeedTerm] = None
+    roll: Optional[RollTerm] = None
+    cost_of_transport: Optional[CotTerm] = None
+    period: Optional[PeriodTerm] = None
+
+
+class TuneSpec(_Strict):
+    neurodsl_tune: Optional[Union[int, str]] = Field(None, description="tuning spec version")
+    description: Optional[str] = None
+    network: str
+    variables: dict[str, float] = Field(default_factory=dict)
+    parameters: Union[str, list[str], dict[str, BoundLike]]
+    initial: InitialSpec = Field(default_factory=InitialSpec)
+    optimizer: OptimizerSpec = Field(default_factory=OptimizerSpec)
+    task: TaskSpec = Field(default_factory=TaskSpec)
+    evaluation: EvaluationSpec = Field(default_factory=EvaluationSpec)
+    fitness: Optional[FitnessSpec] = None
+
+
+def _task_names() -> dict[str, set]:
+    from ..body.tasks import TASK_DEFAULTS
+
+    out = {k: set(v) | {"drop", "posture"} for k, v in TASK_DEFAULTS.items()}
+    out[NETWORK_TASK] = set()
+    return out
+
+
+TASK_NAMES = ("flat", "suspended", "slope", "step", "lateral_step", "pendulum", NETWORK_TASK)
+
+_REL = re.compile(r"^\s*(?:±|\+/?-|\+-)?\s*([0-9]*\.?[0-9]+)\s*%\s*$")
+
+
+def parse_bound(text: str) -> Optional[float]:
+    """``"±20 %"``, ``"+-20%"``, ``"20 %"`` → 0.2; anything else → None."""
+    m = _REL.match(text)
+    return float(m.group(1)) / 100.0 if m else None
+
+
+@dataclass
+class TuneProblem:
+    """A loaded tuning spec, resolved against its network: everything a run needs."""
+
+    spec: TuneSpec
+    file: str
+    text: str
+    network_path: str
+    names: list[str]
+    lo: np.ndarray
+    hi: np.ndarray
+    x0: np.ndarray
+    fixed: dict[str, float]
+    warnings: list[Diagnostic] = field(default_factory=list)
+    base: str = "."  # folder the spec's relative paths resolve against
+
+    @property
+    def dim(self) -> int:
+        return len(self.names)
+
+    @property
+    def fitness(self) -> FitnessSpec:
+        f = self.spec.fitness
+        if f is None or not any(getattr(f, k) is not None for k in FitnessSpec.model_fields):
+            if self.spec.task.name == NETWORK_TASK:
+                raise SpecError(f"{self.file}: fitness: the 'network' task needs a fitness term (period)")
+            return FitnessSpec(locomotion_time=LocomotionTerm())
+        return f
+
+    def as_variables(self, x: np.ndarray) -> dict[str, float]:
+        out = dict(self.fixed)
+        out.update({n: float(v) for n, v in zip(self.names, x)})
+        return out
+
+
+def load_tune_spec(path: str | Path) -> TuneProblem:
+    """Load and check a tuning spec file (raises :class:`SpecError` with every problem located)."""
+    p = Path(path)
+    doc = load_yaml(p)
+    return _resolve(doc, p.read_text(encoding="utf-8"), p.resolve().parent)
+
+
+def load_tune_text(text: str, file: str = "<tune>", base: str | Path | None = None) -> TuneProblem:
+    """Same from text; relative network paths resolve against ``base`` (default: the file's folder)."""
+    doc = load_yaml_text(text, file)
+    return _resolve(doc, text, Path(base) if base is not None else Path(file).resolve().parent)
+
+
+def _resolve(doc: Document, text: str, base: Path) -> TuneProblem:
+    from ..spec.resolve import load_network
+
+    spec = validate_document(doc, TuneSpec)
+    src = doc.source
+    c = Collector()
+    # ---- network
+    net_path = Path(spec.network)
+    if not net_path.is_absolute():
+        net_path = (base / net_path).resolve()
+    if not net_path.exists():
+        raise SpecError(src.diag(("network",), f"no such network spec: {net_path}"))
+    net = load_network(net_path)
+    names_all = list(net.variables)
+    # ---- task
+    tasks = _task_names()
+    if spec.task.name not in tasks:
+        c.add(src.diag(("task", "name"), f"unknown task '{spec.task.name}'" + did_you_mean(spec.task.name, tasks)
+                       + f" (tasks: {', '.join(sorted(tasks))})"))
+    else:
+        allowed = tasks[spec.task.name]
+        for k in spec.task.options:
+            if k not in allowed:
+                c.add(src.diag(("task", "options", k), f"task '{spec.task.name}' has no option '{k}'"
+                               + did_you_mean(k, allowed) + (f" (options: {', '.join(sorted(allowed))})" if allowed else ""),
+                               key=True))
+    # ---- fixed overrides
+    for k in spec.variables:
+        if k not in net.variables:
+            c.add(src.diag(("variables", k), f"the network has no variable '{k}'" + did_you_mean(k, names_all), key=True))
+    fixed = {k: v for k, v in spec.variables.items() if k in net.variables}
+    try:
+        current = net.variable_values(fixed) if not c.has_errors else net.variable_values({})
+    except (KeyError, SpecError) as e:  # pragma: no cover - reported above
+        raise SpecError(str(e)) from None
+    # ---- parameters
+    entries: list[tuple[tuple, str, Any]] = []  # (path, pattern, bound)
+    P = spec.parameters
+    if isinstance(P, str):
+        if P != "all":
+            c.add(src.diag(("parameters",), f"parameters: expected 'all', a list of variable names or a "
+                           f"mapping name -> bounds, got '{P}'"))
+        else:
+            entries.append((("parameters",), "*", "spec"))
+    elif isinstance(P, list):
+        entries += [(("parameters", i), n, "spec") for i, n in enumerate(P)]
+    else:
+        entries += [(("parameters", n), n, b) for n, b in P.items()]
+    chosen: dict[str, tuple[float, float, float, tuple]] = {}
+    glob_of: dict[str, bool] = {}
+    for path, pat, bound in entries:
+        is_glob = any(ch in pat for ch in "*?[")
+        if is_glob:
+            matches = [n for n in names_all if fnmatch.fnmatchcase(n, pat)]
+            if not matches:
+                c.add(src.diag(path, f"no variable of the network matches '{pat}'" + did_you_mean(pat, names_all),
+                               key=isinstance(path[-1], str) and path != ("parameters",)))
+                continue
+        else:
+            if pat not in net.variables:
+                c.add(src.diag(path, f"the network has no variable '{pat}'" + did_you_mean(pat, names_all),
+                               key=not isinstance(path[-1], int)))
+                continue
+            matches = [pat]
+        for n in matches:
+            if n in fixed:
+                if not is_glob:
+                    c.add(src.diag(path, f"'{n}' is both fixed (variables) and tuned", key=True))
+                continue
+            if is_glob and glob_of.get(n) is False:
+                continue  # an explicit entry wins over a pattern
+            r = _bounds(n, bound, net.variables[n], current[n], path, src, c, quiet=is_glob)
+            if r is None:
+                continue
+            chosen[n] = (*r, path)
+            glob_of[n] = is_glob
+    fit = spec.fitness
+    if fit is not None and fit.period is not None and fit.period.population not in net.populations:
+        c.add(src.diag(("fitness", "period", "population"), f"the network has no population "
+                       f"'{fit.period.population}'" + did_you_mean(fit.period.population, net.populations)))
+    if fit is not None and fit.period is not None and spec.task.name != NETWORK_TASK:
+        c.add(src.diag(("fitness", "period"), "the period term needs the 'network' task", key=True))
+    if not chosen and not c.has_errors:
+        c.add(src.diag(("parameters",), "no parameter to tune (patterns and 'all' take only variables that "
+                       "declare both min and max)"))
+    c.raise_if_errors()
+    names = [n for n in names_all if n in chosen]
+    lo = np.array([chosen[n][0] for n in names])
+    hi = np.array([chosen[n][1] for n in names])
+    x0 = np.array([chosen[n][2] for n in names])
+    return TuneProblem(spec, src.file, text, str(net_path), names, lo, hi, x0, fixed, c.warnings, str(base))
+
+
+def _bounds(name, bound, var, value, path, src, c: Collector, quiet: bool):
+    """(lo, hi, start) of one parameter, or None (reported, or skipped when ``quiet``)."""
+    init = None
+    bpath = path
+    if isinstance(bound, ParamSpec):
+        init = bound.init
+        bound = bound.bounds
+        bpath = path + ("bounds",)
+    if isinstance(bound, list):
+        if len(bound) != 2:
+            c.add(src.diag(bpath, f"bounds of '{name}': expected [lo, hi], got {len(bound)} numbers"))
+            return None
+        lo, hi = float(bound[0]), float(bound[1])
+    elif bound == "spec":
+        if var.min is None or var.max is None:
+            if not quiet:
+                c.add(src.diag(bpath, f"variable '{name}' declares no min/max in the network; give bounds "
+                               f"([lo, hi] or ±x %)"))
+            return None
+        lo, hi = float(var.min), float(var.max)
+    else:
+        rel = parse_bound(str(bound))
+        if rel is None:
+            c.add(src.diag(bpath, f"bounds of '{name}': expected [lo, hi], 'spec' or a relative range such as "
+                           f"'±20 %', got '{bound}'"))
+            return None
+        if value == 0:
+            c.add(src.diag(bpath, f"'{name}' is 0: a relative range around it is empty; give [lo, hi]"))
+            return None
+        a, b = value * (1 - rel), value * (1 + rel)
+        lo, hi = min(a, b), max(a, b)
+        if var.min is not None:
+            lo = max(lo, float(var.min))
+        if var.max is not None:
+            hi = min(hi, float(var.max))
+    if not (math.isfinite(lo) and math.isfinite(hi)) or lo >= hi:
+        c.add(src.diag(bpath, f"bounds of '{name}' are empty: [{lo:g}, {hi:g}]"))
+        return None
+    start = value if init is None else float(init)
+    if not lo <= start <= hi:
+        where = path + ("init",) if init is not None else bpath
+        c.add(src.diag(where, f"start value of '{name}' ({start:g}) lies outside its bounds [{lo:g}, {hi:g}]"))
+        return None
+    return lo, hi, start
