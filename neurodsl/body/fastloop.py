@@ -324,25 +324,27 @@ class FastCat:
         self._since_check = 0
 
     def get_state(self) -> np.ndarray:
-        """A snapshot (time, qpos, qvel, act, eq_active, muscle activation) for :meth:`set_state`,
-        e.g. to start every GA evaluation from a settled posture."""
-        m, d = self.model, self.data
-        return np.concatenate([[d.time], d.qpos, d.qvel, d.act, d.eq_active.astype(float),
-                               self.muscles.act, self.muscles.u,
+        """A snapshot (time, qpos, qvel, act, solver warm start, eq_active, muscle activation and
+        excitation, pendulum release) for :meth:`set_state`, e.g. to start every GA evaluation from
+        a settled posture; replaying from it is bit-identical."""
+        d = self.data
+        return np.concatenate([[d.time], d.qpos, d.qvel, d.act, d.qacc_warmstart,
+                               d.eq_active.astype(float), self.muscles.act, self.muscles.u,
                                [float(self.core._released)]])
 
     def set_state(self, state: np.ndarray) -> None:
         m, d = self.model, self.data
-        sizes = [1, m.nq, m.nv, m.na, m.neq, self.n_muscles, self.n_muscles, 1]
+        sizes = [1, m.nq, m.nv, m.na, m.nv, m.neq, self.n_muscles, self.n_muscles, 1]
         if len(state) != sum(sizes):
             raise ValueError(f"state has {len(state)} values, this model needs {sum(sizes)}")
         parts = np.split(np.asarray(state, dtype=float), np.cumsum(sizes)[:-1])
         d.time = parts[0][0]
         d.qpos[:], d.qvel[:], d.act[:] = parts[1], parts[2], parts[3]
-        d.eq_active[:] = parts[4].astype(np.uint8)
-        self.muscles.act[:], self.muscles.u[:] = parts[5], parts[6]
-        self.core._released = bool(parts[7][0])
+        d.eq_active[:] = parts[5].astype(np.uint8)
+        self.muscles.act[:], self.muscles.u[:] = parts[6], parts[7]
+        self.core._released = bool(parts[8][0])
         mujoco.mj_forward(m, d)
+        d.qacc_warmstart[:] = parts[4]  # after mj_forward, which overwrites it
         self._since_check = 0
 
     def set_excitation(self, u) -> None:

@@ -10,8 +10,9 @@ task               what (parameters, defaults)
                    ``start`` 0.5 m: its near edge, ahead of the torso origin)
 ``lateral_step``   a raised strip under the left feet (``height`` 10 mm, ``start`` 1.5 m,
                    ``length`` 20 m, ``side`` left|right)
-``pendulum``       a bob (``mass`` 1.0 kg, radius 40 mm) on a 0.5 m massless string, held
-                   horizontal until ``release_time`` (1.0 s), hits the ``side`` front|right at
+``pendulum``       a bob (``mass`` 1.0 kg, radius 40 mm) on a 0.5 m massless string (a tendon
+                   that may go slack), held with the string horizontal until ``release_time``
+                   (1.0 s), hits the ``side`` front|right at
                    its lowest point ``at`` (default: just in front of the head / right of the
                    trunk of the standing cat)
 =================  =========================================================================
@@ -174,18 +175,24 @@ class CatTask(composer.Task):
             half = max(_geom_extent_y(g) for g in self.spec.torso.geoms)
             at = [0.0, -(half + r + 0.005), h0 + 0.02]
         pivot = [at[0], at[1], at[2] + STRING_LENGTH]
-        axis = [0, 1, 0] if side == "front" else [1, 0, 0]
-        wb = self._arena.mjcf_model.worldbody
-        b = wb.add("body", name="pendulum", pos=pivot)
-        b.add("joint", name="pendulum_hinge", type="hinge", axis=axis, damping=0.0)
-        b.add("geom", name="string", type="capsule", fromto=[0, 0, 0, 0, 0, -STRING_LENGTH + r],
-              size=[0.002], mass=1e-6, contype=0, conaffinity=0, rgba=[0.2, 0.2, 0.2, 1])
-        b.add("geom", name="bob", type="sphere", pos=[0, 0, -STRING_LENGTH], size=[r],
-              mass=float(p["mass"]), contype=WORLD_CONTYPE, conaffinity=WORLD_CONAFFINITY,
-              rgba=[0.3, 0.3, 0.8, 1])
-        # held horizontal by a joint equality until release_time
-        self._arena.mjcf_model.equality.add("joint", name="pendulum_hold", joint1="pendulum_hinge",
-                                            polycoef=[-math.pi / 2, 0, 0, 0, 0])
+        # released with the string horizontal, on the side it swings in from
+        start = ([pivot[0] + STRING_LENGTH, pivot[1], pivot[2]] if side == "front"
+                 else [pivot[0], pivot[1] - STRING_LENGTH, pivot[2]])
+        root = self._arena.mjcf_model
+        root.worldbody.add("site", name="pendulum_pivot", pos=pivot, size=[0.006],
+                           rgba=[0.2, 0.2, 0.2, 1])
+        b = root.worldbody.add("body", name="pendulum", pos=start)
+        b.add("freejoint", name="pendulum_free")
+        b.add("geom", name="bob", type="sphere", size=[r], mass=float(p["mass"]),
+              contype=WORLD_CONTYPE, conaffinity=WORLD_CONAFFINITY, rgba=[0.3, 0.3, 0.8, 1])
+        b.add("site", name="pendulum_bob", pos=[0, 0, 0], size=[0.004])
+        # a massless string: a spatial tendon that can go slack but not stretch beyond 0.5 m
+        string = root.tendon.add("spatial", name="string", limited=True, range=[0, STRING_LENGTH],
+                                 width=0.0015, rgba=[0.15, 0.15, 0.15, 1])
+        string.add("site", site="pendulum_pivot")
+        string.add("site", site="pendulum_bob")
+        # held where it starts until release_time (CatCore switches this off)
+        root.equality.add("weld", name="pendulum_hold", body1="pendulum")
 
     # ------------------------------------------------------------------ composer API
     @property
@@ -235,9 +242,6 @@ class CatTask(composer.Task):
                 raise SpecError(f"posture: unknown joint '{name}'"
                                 + did_you_mean(name, self.spec.joint_names()))
             qpos[model.jnt_qposadr[j]] = float(val)
-        if self.kind == "pendulum":
-            j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "pendulum_hinge")
-            qpos[model.jnt_qposadr[j]] = -math.pi / 2
         return qpos, qvel
 
     def initialize_episode(self, physics, random_state):
@@ -263,11 +267,15 @@ class CatTask(composer.Task):
 
 
 def _free_joint(model) -> int:
+    """The free joint that carries the cat (on the torso's attachment frame)."""
     import mujoco
-    for j in range(model.njnt):
-        if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
-            return j
-    raise ValueError("model has no free joint")
+    torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "cat/torso")
+    b = torso
+    while b > 0:
+        if model.body_jntnum[b] and model.jnt_type[model.body_jntadr[b]] == mujoco.mjtJoint.mjJNT_FREE:
+            return int(model.body_jntadr[b])
+        b = int(model.body_parentid[b])
+    raise ValueError("the cat has no free joint")
 
 
 def _geom_extent_x(g) -> float:

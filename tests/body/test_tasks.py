@@ -64,7 +64,7 @@ def test_pendulum_is_held_then_hits(side):
     cat = FastCat(task="pendulum", side=side, mass=1.0, release_time=0.3)
     m, d = cat.model, cat.data
     bob = m.geom("bob").id
-    pivot = d.xpos[m.body("pendulum").id].copy()
+    pivot = d.site_xpos[m.site("pendulum_pivot").id].copy()
     cat.set_excitation(np.full(24, 0.2))
     cat.step(250)
     # held with the string horizontal
