@@ -283,7 +283,10 @@ _CACHE: dict = {}
 
 
 def load_body(path: str | Path | None = None) -> BodySpec:
-    """Load and check a body spec (default: the Nyanko cat).  Raises :class:`SpecError`."""
+    """Load and check a body spec (default: the Nyanko cat).  Raises :class:`SpecError`.
+
+    The result is cached per file and modification time and shared: ``spec.model_copy(deep=True)``
+    before changing it."""
     p = Path(path) if path is not None else default_body_path()
     try:
         key = (str(p.resolve()), p.stat().st_mtime_ns)
