@@ -1,0 +1,187 @@
+"""Tuning runs on a cheap task (the Markin single-joint CPG towards a target period, batched
+standalone simulation): improvement, checkpoints, resume after a kill, failures, outputs."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from neurodsl.tune import (SerialExecutor, apply_to_spec, evaluate_chunk, job_from_problem, load_checkpoint,
+                           load_tune_spec, plot_tuning, resume_tuning, run_tuning)
+
+ROOT = Path(__file__).resolve().parents[2]
+MARKIN = ROOT / "networks" / "markin2010_single_joint.yaml"
+
+SPEC = f"""network: {MARKIN}
+parameters:
+  d: spec
+  w_rg_in: [0.1, 1.0]
+optimizer: {{method: METHOD, population: 10, generations: 4, seed: 11}}
+task: {{name: network, duration: 3 s}}
+fitness:
+  period: {{population: RG-F, target: 0.8 s, transient: 0.5 s}}
+"""
+
+
+def _spec(tmp_path, method="ga", name="t.yaml", extra=""):
+    p = tmp_path / name
+    p.write_text(SPEC.replace("METHOD", method) + extra)
+    return p
+
+
+@pytest.fixture(scope="module")
+def full_run(tmp_path_factory):
+    d = tmp_path_factory.mktemp("tune")
+    return run_tuning(_spec(d), d / "full", workers=1, progress=False)
+
+
+def test_tiny_tuning_run_improves_the_fitness(full_run):
+    h = full_run.history
+    # the start values (also individual 0 of generation 0) are the baseline
+    x0_fit = evaluate_chunk(job_from_problem(load_tune_spec(_spec_path(full_run))), [[1.4, 0.41]])[0].fitness
+    assert x0_fit < -0.3  # about 1.18 s against 0.8 s
+    assert full_run.best_fitness > x0_fit + 0.2
+    assert [r["best_so_far"] for r in h] == sorted(r["best_so_far"] for r in h)
+    assert h[-1]["mean"] > h[0]["mean"]
+
+
+def _spec_path(res) -> Path:
+    ck = load_checkpoint(res.out_dir)
+    return Path(ck["spec_file"])
+
+
+def test_outputs_of_a_run(full_run):
+    d = full_run.out_dir
+    for f in ("checkpoint.pkl", "history.json", "history.csv", "best.yaml", "tune.yaml", "fitness.png"):
+        assert (d / f).exists(), f
+    ck = load_checkpoint(d)
+    assert ck["generation"] == 4 and ck["population"].shape == (10, 2) and ck["fitness"].shape == (10,)
+    assert ck["names"] == ["d", "w_rg_in"] and "numpy" in ck["versions"] and "rng_state" in ck
+    hist = json.loads((d / "history.json").read_text())
+    assert [r["generation"] for r in hist] == [0, 1, 2, 3]
+    assert (d / "history.csv").read_text().splitlines()[0].startswith("generation,best,mean")
+    from neurodsl.yamlio import load_yaml
+
+    best = load_yaml(d / "best.yaml").data
+    assert best["variables"] == pytest.approx(full_run.best_variables)
+    assert best["fitness"] == pytest.approx(full_run.best_fitness)
+    assert plot_tuning(d) == [d / "fitness.png"]
+
+
+def test_resume_after_k_generations_equals_the_uninterrupted_run(full_run, tmp_path):
+    spec = _spec(tmp_path)
+    part = run_tuning(spec, tmp_path / "part", workers=1, progress=False, generations=2)
+    assert part.generations == 2
+    res = resume_tuning(tmp_path / "part", generations=4, workers=1, progress=False)
+    assert res.generations == 4
+    np.testing.assert_array_equal(res.best_x, full_run.best_x)
+    assert res.best_fitness == full_run.best_fitness
+    a, b = load_checkpoint(tmp_path / "part"), load_checkpoint(full_run.out_dir)
+    np.testing.assert_array_equal(a["population"], b["population"])
+    np.testing.assert_array_equal(a["fitness"], b["fitness"])
+    assert [r["best"] for r in res.history] == [r["best"] for r in full_run.history]
+
+
+class _Killed(Exception):
+    pass
+
+
+class _DyingExecutor(SerialExecutor):
+    """Dies (like a killed process) in the middle of generation ``at``."""
+
+    def __init__(self, at):
+        self.calls, self.at = 0, at
+
+    def map(self, fn, args):
+        if self.calls == self.at:
+            fn(*args[0])  # some work of the generation is done, then the process dies
+            raise _Killed()
+        self.calls += 1
+        return super().map(fn, args)
+
+
+def test_kill_during_a_generation_loses_nothing_finished(full_run, tmp_path):
+    spec = _spec(tmp_path)
+    with pytest.raises(_Killed):
+        run_tuning(spec, tmp_path / "k", executor=_DyingExecutor(at=2), progress=False)
+    ck = load_checkpoint(tmp_path / "k")
+    assert ck["generation"] == 2 and len(ck["history"]) == 2  # generations 0 and 1 are safe
+    assert not list((tmp_path / "k").glob("*.tmp*"))  # no half-written file left behind
+    res = resume_tuning(tmp_path / "k", workers=1, progress=False)
+    np.testing.assert_array_equal(res.best_x, full_run.best_x)
+    assert [r["mean"] for r in res.history] == [r["mean"] for r in full_run.history]
+    # a second run into the same directory is refused
+    from neurodsl.errors import SpecError
+
+    with pytest.raises(SpecError, match="--resume"):
+        run_tuning(spec, tmp_path / "k", workers=1, progress=False)
+
+
+def test_cmaes_behind_the_same_interface_resumes_identically(tmp_path):
+    spec = _spec(tmp_path, "cmaes")
+    full = run_tuning(spec, tmp_path / "f", workers=1, progress=False, generations=3, plot=False)
+    run_tuning(spec, tmp_path / "p", workers=1, progress=False, generations=1, plot=False)
+    res = resume_tuning(tmp_path / "p", generations=3, workers=1, progress=False, plot=False)
+    np.testing.assert_array_equal(res.best_x, full.best_x)
+    assert [r["mean"] for r in res.history] == [r["mean"] for r in full.history]
+
+
+def test_failed_evaluations_get_the_worst_fitness_and_are_logged(tmp_path):
+    # d up to 1e300: part of the initial population blows up
+    p = tmp_path / "bad.yaml"
+    p.write_text(SPEC.replace("METHOD", "ga").replace("  d: spec", "  d: [0.5, 1.0e300]").replace(
+        "generations: 4", "generations: 2"))
+    job = job_from_problem(load_tune_spec(p))
+    out = evaluate_chunk(job, [[1e300, 0.4], [1.4, 0.41]])
+    assert np.isnan(out[0].fitness) and out[0].error
+    assert np.isfinite(out[1].fitness) and out[1].error is None
+    res = run_tuning(p, tmp_path / "r", workers=1, progress=False, plot=False)
+    assert res.generations == 2
+    lines = [json.loads(s) for s in (tmp_path / "r" / "failures.jsonl").read_text().splitlines()]
+    assert lines and all(set(x) == {"generation", "index", "parameters", "error"} for x in lines)
+    assert sum(r["failed"] for r in res.history) == len(lines)
+    assert np.isfinite(res.best_fitness)
+
+
+def test_apply_best_values_to_a_copy_of_the_spec(full_run, tmp_path):
+    import neurodsl as nd
+
+    out = apply_to_spec(MARKIN, full_run.out_dir, tmp_path / "sub" / "tuned.yaml")
+    net = nd.load_network(out)
+    vals = net.variable_values()
+    assert vals["d"] == pytest.approx(full_run.best_variables["d"])
+    assert vals["w_rg_in"] == pytest.approx(full_run.best_variables["w_rg_in"])
+    text = out.read_text()
+    assert "Markin et al. 2010 single-joint" in text  # comments kept
+    assert "min: 0.5" in text  # the variable's other fields kept
+    # relative paths are rewritten for the new place (the habu spec names its body)
+    hab = apply_to_spec(ROOT / "networks" / "habu2019_cat.yaml", {"d": 2.2}, tmp_path / "x" / "h.yaml")
+    net = nd.load_network(hab)
+    assert net.variable_values()["d"] == 2.2 and Path(net.body_spec).resolve() == (ROOT / "bodies" / "cat.yaml")
+
+
+def test_cli_tune_and_resume(tmp_path):
+    import typer
+    from typer.testing import CliRunner
+
+    from neurodsl.tune.cli import register
+
+    app = typer.Typer()
+    register(app)
+
+    @app.command("noop")
+    def noop():  # a second command so that 'tune' stays a sub-command
+        pass
+
+    spec = _spec(tmp_path)
+    r = CliRunner().invoke(app, ["tune", str(spec), "--out", str(tmp_path / "c"), "--workers", "1",
+                                 "--generations", "2"])
+    assert r.exit_code == 0, r.output
+    assert "2 generations; best fitness" in r.output
+    r = CliRunner().invoke(app, ["tune", "--resume", str(tmp_path / "c"), "--generations", "3", "--workers", "1"])
+    assert r.exit_code == 0, r.output
+    assert load_checkpoint(tmp_path / "c")["generation"] == 3
+    r = CliRunner().invoke(app, ["tune", "--apply", str(tmp_path / "c"), "--to", str(tmp_path / "m.yaml")])
+    assert r.exit_code == 0, r.output
+    assert (tmp_path / "m.yaml").exists()
