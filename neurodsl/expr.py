@@ -450,7 +450,8 @@ def _diff(e: Expr, sym_d: Callable[[str], Expr], frozen: bool) -> Expr:
             # d(a^b) = a^b (b' ln a + b a'/a)
             return Bin("*", e, Bin("+", Bin("*", db, Call("log", (a,))), Bin("/", Bin("*", b, da), a)))
         if e.op == "%":
-            return da
+            # a % b = a - b * floor(a / b): d = da - floor(a / b) * db (almost everywhere)
+            return Bin("-", da, Bin("*", Call("floor", (Bin("/", a, b),)), db))
     if isinstance(e, Un):
         if e.op == "-":
             return Un("-", D(e.a))

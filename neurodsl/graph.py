@@ -83,11 +83,18 @@ def build_graph(net: ResolvedNetwork, warn: bool = True) -> nx.MultiDiGraph:
             if check_target(tgt, w, "feedback target") and check_type(tgt, f.type, w):
                 G.add_edge(node, tgt, kind="feedback", type=f.type, weight=float(evaluate(wt, env)))
     for m in net.monitors:
+        targets = list(pops) if m.populations == "all" else [p for p in m.populations if p in pops]
         if m.populations != "all":
             for i, pname in enumerate(m.populations):
                 if pname not in pops:
                     c.add(_sub(m.where, "populations", i).diag(
                         net.sources, f"monitor names unknown population '{pname}'" + did_you_mean(pname, pops)))
+        have = {"out"} | {s for p in targets for s in net.models[net.populations[p].model].state}
+        for i, v in enumerate(m.variables):
+            if v not in have:
+                c.add(_sub(m.where, "variables", i).diag(
+                    net.sources, f"unknown variable '{v}': no monitored population has it" + did_you_mean(v, have)
+                    + f" (they have: {', '.join(sorted(have))})"))
     c.raise_if_errors()
     if warn:
         sources = [n for n, d in G.nodes(data=True) if d["kind"] in ("drive", "feedback")]

@@ -525,8 +525,6 @@ def test_constant_folding_of_complex_power_does_not_crash(tmp_path):
         pass
 
 
-@pytest.mark.xfail(strict=True, reason="expr._diff of a % b returns only da: d/dx (c % x) should be -floor(c / x) "
-                   "(here -3 at x = 2), the symbolic derivative is 0")
 def test_derivative_of_modulo_in_the_divisor():
     e = parse_expr("7.3 % x")
     for x in (2.0, 1.7, 3.1):

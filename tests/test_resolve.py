@@ -139,9 +139,6 @@ def test_templates_in_population_names_and_builtin_binds(tmp_path):
     assert net.feedback["one.fb"].inputs[0].sensor == "one/one.sensor"
 
 
-@pytest.mark.xfail(strict=True, reason="resolve.py (instance loop, resolve_name): local names are the raw "
-                   "circuit keys ('RG-${kind}'), so a reference written with a template resolves to the "
-                   "unprefixed 'RG-E' instead of the instance's 'one.RG-E' (then a dangling reference)")
 def test_templated_references_inside_a_circuit_are_local(tmp_path):
     net = load_network(write(tmp_path, "t.yaml", """\
         neurodsl: 1

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any, Optional
 
 from ..errors import Collector, Diagnostic, SpecError, did_you_mean
-from ..expr import Expr, ExprError, Num, evaluate, free_symbols, parse_expr, substitute
+from ..expr import Expr, ExprError, Num, Sym, evaluate, free_symbols, parse_expr, substitute
 from ..model import ModelIR, build_model
 from ..units import TIME, Dim, UnitError, dim_name, parse_quantity, parse_unit
 from ..validation import pydantic_diagnostics
@@ -67,6 +67,7 @@ class Variable:
     max: Optional[float] = None
     description: Optional[str] = None
     where: Optional[Where] = None
+    dim: Optional[Dim] = None  # when the value was written with a unit
 
 
 @dataclass
@@ -276,6 +277,28 @@ class _Loader:
         return out
 
 
+_VAR_DIMS: dict[str, Dim] = {}  # dimensions of the named variables of the network being loaded
+
+_UNIT_IN_EXPR = re.compile(r"(\d|\))\s+([A-Za-zµ][A-Za-z0-9µ/^*]*)")
+
+
+def _units_inside(raw: str, allowed) -> bool:
+    """True when an expression string contains 'number unit' pieces such as '10 pF'."""
+    for m in _UNIT_IN_EXPR.finditer(raw):
+        tok = re.split(r"[\s*/^]", m.group(2))[0]
+        if tok and tok not in allowed:
+            try:
+                parse_unit(tok)
+                return True
+            except UnitError:
+                pass
+    return False
+
+
+_UNIT_HINT = ("expressions cannot contain units: give the quantity its own variable (e.g. variables: "
+              "{C0: 10 pF}) and use its name, or write the number in canonical units (ms, mV, pF, nS, pA)")
+
+
 def _parse_value(raw: Any, where: Where, sources, c: Collector, allowed: set[str],
                  scope: dict[str, Value] | None = None, what: str = "value") -> Optional[Value]:
     """Number, quantity ('20 pF') or expression over ``allowed`` names; circuit scope substituted."""
@@ -293,12 +316,16 @@ def _parse_value(raw: Any, where: Where, sources, c: Collector, allowed: set[str
             number_like = re.match(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s+[A-Za-zµ%]", raw) or (
                 re.match(r"^\s*[-+]?(\d|\.\d)", raw) and not re.search(r"[*/+()]|\s-", raw.strip()[1:]))
             if number_like:
-                c.add(where.diag(sources, str(ue)))
+                names = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", raw))
+                if names & (set(allowed) | set(scope)):
+                    c.add(where.diag(sources, _UNIT_HINT))  # '1.6 nS * k': a unit inside an expression
+                else:
+                    c.add(where.diag(sources, str(ue)))
                 return None
         try:
             e = parse_expr(raw)
         except ExprError as ex:
-            c.add(where.diag(sources, str(ex)))
+            c.add(where.diag(sources, _UNIT_HINT if _units_inside(raw, set(allowed) | set(scope)) else str(ex)))
             return None
         bad = False
         for s in sorted(free_symbols(e)):
@@ -308,21 +335,31 @@ def _parse_value(raw: Any, where: Where, sources, c: Collector, allowed: set[str
                 bad = True
         if bad:
             return None
+        syms = free_symbols(e)
         if scope:
-            syms = free_symbols(e)
-            if len(syms) == 1 and isinstance(e, type(parse_expr("x"))) and next(iter(syms)) in scope:
+            if len(syms) == 1 and isinstance(e, Sym) and next(iter(syms)) in scope:
                 return scope[next(iter(syms))]
             e = substitute(e, {k: v.expr for k, v in scope.items() if k in syms})
+        if isinstance(e, Sym) and e.name in _VAR_DIMS:
+            return Value(e, _VAR_DIMS[e.name])  # a named variable written with a unit keeps its dimension
         return Value(e)
     c.add(where.diag(sources, f"expected a number, a quantity such as '20 pF' or an expression, "
                      f"got {type(raw).__name__}"))
     return None
 
 
+class _WithWhat(dict):
+    """Sources plus the name of the quantity being read (for messages such as 'duration has ...')."""
+
+    def __init__(self, sources, what):
+        super().__init__(sources)
+        self.what = what
+
+
 def _time_ms(raw: Any, where: Where, sources, c: Collector) -> Optional[float]:
     try:
         q = parse_quantity(raw)
-        return q.to(TIME, "time")
+        return q.to(TIME, getattr(sources, "what", "time"))
     except UnitError as e:
         c.add(where.diag(sources, str(e)))
         return None
@@ -421,7 +458,9 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
         vw = Where(w.file, w.path + ("value",)) if isinstance(raw, VariableSpec) else w
         v = _parse_value(vs.value, vw, sources, c, var_names - {n}, what=f"variable '{n}'")
         if v is not None:
-            variables[n] = Variable(n, v.expr, vs.min, vs.max, vs.description, w)
+            variables[n] = Variable(n, v.expr, vs.min, vs.max, vs.description, w, v.dim)
+    _VAR_DIMS.clear()
+    _VAR_DIMS.update({n: v.dim for n, v in variables.items() if v.dim is not None})
     # cycles among variables
     _check_variable_cycles(variables, sources, c)
 
@@ -432,11 +471,19 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
     feedback: dict[str, Feedback] = {}
 
     def add_population(name: str, ps: PopulationSpec, w: Where, scope: dict[str, Value], inst: Optional[str]):
+        attempted.add(name)
         if name in populations:
             prev = populations[name].where
             pl = sources[prev.file].locate(prev.path) if prev.file in sources else (0, 0)
-            c.add(w.diag(sources, f"duplicate population '{name}' (first defined at "
-                         f"{prev.file}:{pl[0]}:{pl[1]})", key=True))
+            if inst is not None:
+                other = populations[name].instance
+                c.add(w.diag(sources, f"duplicate population '{name}': instance '{inst}' gives the same name as "
+                             + (f"instance '{other}'" if other else "a top-level population")
+                             + f" (first defined at {prev.file}:{pl[0]}:{pl[1]}); give the instances different "
+                             "prefixes", key=True))
+            else:
+                c.add(w.diag(sources, f"duplicate population '{name}' (first defined at "
+                             f"{prev.file}:{pl[0]}:{pl[1]})", key=True))
             return
         if ps.model not in models:
             if ps.model not in model_specs:
@@ -538,6 +585,9 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
             else:
                 r = src.recorded
                 rf = str((Path(w.file).parent / r.file)) if not Path(r.file).is_absolute() else r.file
+                if not Path(rf).is_file():
+                    c.add(iw.diag(sources, f"recorded signal file not found: {r.file} (looked for {rf})"))
+                    continue
                 inputs.append(FeedbackInput(sym, "recorded", recorded=(rf, r.key, r.time_key), where=iw))
         params: dict[str, Expr] = {}
         for pn, pv in f.parameters.items():
@@ -588,6 +638,7 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
         feedback[n] = Feedback(n, inputs, transform, params, targets, f.type, delay, w, inst)
 
     pending_targets: dict[str, list] = {}
+    attempted: set[str] = set()  # every population name written, even one whose definition failed
     ident = lambda name, w: name  # noqa: E731
 
     for n, ps in pops_raw.items():
@@ -628,7 +679,7 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
                 c.add(Where(w.file, w.path + ("parameters", pn)).diag(
                     sources, f"circuit '{inst.circuit}' has no parameter '{pn}'"
                     + did_you_mean(pn, circ.parameters), key=True))
-        local = set(circ.populations)
+        local = {_template(pn, binds, cw, sources, Collector()) for pn in circ.populations}
 
         def resolve_name(name: str, where: Where, local=local, prefix=prefix, binds=binds) -> str:
             name = _template(name, binds, where, sources, c)
@@ -688,6 +739,34 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
                 if v is not None:
                     body_params.append((pat, pn, v.expr, bw))
     sim = main_spec.simulation or SimulationSpec()
+    if main_spec.simulation is not None:
+        sw = Where(main_doc.file, ("simulation",))
+        if not (sim.method in ("rk4", "exp_euler", "exp_midpoint", "euler") or sim.method.startswith("solve_ivp")):
+            c.add(Where(sw.file, sw.path + ("method",)).diag(sources, f"unknown method '{sim.method}'" + did_you_mean(
+                sim.method, ["rk4", "exp_euler", "exp_midpoint", "euler", "solve_ivp:LSODA"])
+                + " (rk4, exp_euler, exp_midpoint, euler, solve_ivp:<scipy method>)"))
+        for key in ("duration", "dt"):
+            v = _time_ms(getattr(sim, key), Where(sw.file, sw.path + (key,)), _WithWhat(sources, key), c)
+            if v is not None and v <= 0:
+                c.add(Where(sw.file, sw.path + (key,)).diag(sources, f"{key} must be positive"))
+        if sim.substeps < 1:
+            c.add(Where(sw.file, sw.path + ("substeps",)).diag(sources, "substeps must be greater than or equal to 1"))
+    if c.has_errors:
+        # report dangling names together with the other problems (the graph layer's check would
+        # only run once everything else is fixed); names whose definition failed do not count
+        for syn in synapses:
+            for part, name in (("source", syn.source), ("target", syn.target)):
+                if name not in attempted:
+                    c.add(Where(syn.where.file, syn.where.path + (part,)).diag(
+                        sources, f"{part} '{name}' is not a population" + did_you_mean(name, attempted)))
+        for d in drives.values():
+            for tgt, _, tw in d.targets:
+                if tgt not in attempted:
+                    c.add(tw.diag(sources, f"drive target '{tgt}' is not a population" + did_you_mean(tgt, attempted)))
+        for f in feedback.values():
+            for tgt, _, tw in f.targets:
+                if tgt not in attempted:
+                    c.add(tw.diag(sources, f"feedback target '{tgt}' is not a population" + did_you_mean(tgt, attempted)))
     c.raise_if_errors()
     return ResolvedNetwork(
         name=main_spec.name or path.stem, description=main_spec.description or "", file=str(path),

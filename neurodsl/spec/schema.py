@@ -243,7 +243,7 @@ class SimulationSpec(StrictModel):
     duration: QuantityLike = "10 s"
     dt: QuantityLike = "1 ms"
     method: str = "rk4"
-    substeps: int = Field(1, ge=1)
+    substeps: int = Field(1, description="integrator steps per macro step (>= 1; checked with the rest)")
     seed: int = 0
 
 
