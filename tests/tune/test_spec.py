@@ -101,3 +101,20 @@ def test_shipped_tuning_specs_load():
     for f in sorted((ROOT / "tunes").glob("*.yaml")):
         pr = load_tune_spec(f)
         assert pr.dim >= 1 and np.all(pr.lo < pr.hi) and np.all((pr.x0 >= pr.lo) & (pr.x0 <= pr.hi))
+
+
+def test_the_tuning_spec_shown_in_the_docs_loads():
+    import re
+
+    from neurodsl.tune import load_tune_text
+
+    text = (ROOT / "docs" / "tuning.md").read_text()
+    blocks = [b for b in re.findall(r"```yaml\n(.*?)```", text, re.S) if "parameters:" in b]
+    assert blocks
+    for b in blocks:
+        pr = load_tune_text(b, "docs/tuning.md", base=ROOT / "docs")
+        assert "d" in pr.names and "F_load_th" not in pr.names and pr.fixed == {"F_load_th": 2.5}
+        i = pr.names.index("d")
+        assert (pr.lo[i], pr.hi[i]) == (1.8, 2.4)
+        f = pr.fitness
+        assert f.locomotion_time.min_speed == 0.05 and f.target_speed.target == 0.5
