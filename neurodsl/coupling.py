@@ -106,9 +106,16 @@ class ClosedLoop:
             raise SpecError(f"unknown method '{method}'" + did_you_mean(method, METHODS))
         self.method = METHODS[method]
         self.method_name = method
-        if body is None and net.body_spec:
-            body = net.body_spec
-        self.cat = FastCat(body, task, **task_params)
+        if body is not None and hasattr(body, "step") and hasattr(body, "read_sensors"):
+            # any plant with the FastCat interface (muscle_names, sensor_names, sensor_index, muscles.u,
+            # step, read_sensors, reset, dt, spec.name), e.g. the single-joint limb
+            if task_params:
+                raise SpecError("task options go to the plant's constructor when a plant object is given")
+            self.cat = body
+        else:
+            if body is None and net.body_spec:
+                body = net.body_spec
+            self.cat = FastCat(body, task, **task_params)
         self._body_rows = self._bind_body_params()
         self.task_name = task
         self.task_params = dict(task_params)
@@ -180,6 +187,8 @@ class ClosedLoop:
         import fnmatch
 
         net = self.cn.net
+        if not net.body_params:
+            return []
         names = self.cat.muscle_names
         self._P0 = self.cat.muscles.P.copy()
         rows, diags = [], []
@@ -200,6 +209,8 @@ class ClosedLoop:
         from .expr import evaluate
 
         rows = self._body_rows if rows is None else rows
+        if not rows:
+            return
         P = self.cat.muscles.P
         P[:] = self._P0
         env = self.cn.variables[0]
@@ -295,7 +306,7 @@ class ClosedLoop:
                            TimeRemainingColumn(), transient=True)
             bar.start()
             task_id = bar.add_task(f"{self.task_name}", total=nsteps, t=0.0)
-        z_idx = self.cat.sensor_names.index("torso.z")
+        z_idx = self.cat.sensor_names.index("torso.z") if "torso.z" in self.cat.sensor_names else None
         fallen = False
         try:
             done = 0
@@ -307,7 +318,7 @@ class ClosedLoop:
                     self.cat.read_sensors(self._sens)
                     outs[r], sens[r], ts[r] = self.out[pop_idx], self._sens, self.t_ms / 1000.0
                     r += 1
-                    if stop_on_fall and fall_height is not None and self._sens[z_idx] < fall_height:
+                    if stop_on_fall and fall_height is not None and z_idx is not None and self._sens[z_idx] < fall_height:
                         fallen = True
                         break
                 if bar is not None and done % 200 < record_every:
@@ -320,7 +331,8 @@ class ClosedLoop:
 
         meta = {
             "kind": "closed_loop", "spec": str(self.cn.net.file), "network": self.cn.net.name,
-            "task": self.task_name, "task_params": self.task_params, "body": str(self.cat.spec.name),
+            "task": self.task_name, "task_params": self.task_params,
+            "body": str(getattr(getattr(self.cat, "spec", None), "name", type(self.cat).__name__)),
             "duration_s": done * self.dt_ms / 1000.0, "physics_dt_ms": self.dt_ms, "method": self.method_name,
             "substeps": self.substeps, "wall_time_s": wall,
             "real_time_factor": (done * self.dt_ms / 1000.0) / wall if wall > 0 else None,
