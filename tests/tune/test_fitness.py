@@ -1,0 +1,85 @@
+"""The paper's fitness (continuous locomotion time at >= 0.05 m/s) and the optional terms."""
+
+import numpy as np
+import pytest
+
+from neurodsl.tune.fitness import combine, fall_time, locomotion_time, loop_terms
+from neurodsl.tune.spec import FitnessSpec, LocomotionTerm, RollTerm, TargetSpeedTerm, TaskSpec
+
+
+def _walk(segments, dt=0.01):
+    """x(t) from (duration, speed) segments."""
+    t = [0.0]
+    x = [0.0]
+    for dur, v in segments:
+        for _ in range(int(round(dur / dt))):
+            t.append(t[-1] + dt)
+            x.append(x[-1] + v * dt)
+    return np.array(t), np.array(x)
+
+
+def test_locomotion_time_longest_and_from_start():
+    # 4 s at 0.2 m/s, 2 s standing, 3 s at 0.1 m/s
+    t, x = _walk([(4.0, 0.2), (2.0, 0.0), (3.0, 0.1)])
+    # windows of 0.5 s; settle 0: the first stretch covers [0, 4 s] and the windows reaching into the
+    # stop while their mean speed stays >= 0.05 m/s (ending up to 4.375 s)
+    lt = locomotion_time(t, x, t[-1], 0.05, 0.5, 0.0, "longest")
+    assert lt == pytest.approx(4.0 + 0.37, abs=0.02)
+    assert locomotion_time(t, x, t[-1], 0.05, 0.5, 0.0, "from_start") == pytest.approx(lt)
+    # at >= 0.15 m/s only the first stretch counts, the second never
+    assert locomotion_time(t, x, t[-1], 0.15, 0.5, 0.0) == pytest.approx(4.0 + 0.125, abs=0.02)
+    # too slow at the start: from_start gives 0, longest finds the later stretch
+    t2, x2 = _walk([(2.0, 0.0), (3.0, 0.1)])
+    assert locomotion_time(t2, x2, t2[-1], 0.05, 0.5, 0.0, "from_start") == 0.0
+    # the first window at >= 0.05 m/s ends at 2.25 s (half of it moving); the stretch counts from that
+    # window's start (1.75 s) to the end (5 s): a window's resolution, as documented
+    assert locomotion_time(t2, x2, t2[-1], 0.05, 0.5, 0.0, "longest") == pytest.approx(3.25, abs=0.02)
+    # a fall ends it; walking backwards is not locomotion
+    assert locomotion_time(t, x, 2.0, 0.05, 0.5, 0.0) == pytest.approx(2.0, abs=0.02)
+    t3, x3 = _walk([(5.0, -0.3)])
+    assert locomotion_time(t3, x3, t3[-1]) == 0.0
+
+
+def test_fall_detection():
+    t = np.linspace(0, 5, 501)
+    z = np.full_like(t, 0.3)
+    roll = np.zeros_like(t)
+    assert fall_time(t, z, roll, roll) is None
+    z2 = z.copy()
+    z2[t > 3.0] = 0.1
+    assert fall_time(t, z2, roll, roll) == pytest.approx(3.01)
+    r2 = roll.copy()
+    r2[t > 2.0] = np.radians(60)
+    assert fall_time(t, z, r2, roll) == pytest.approx(2.01)
+
+
+def test_weighted_terms():
+    t, x = _walk([(10.0, 0.3)])
+    z = np.full_like(t, 0.3)
+    roll = np.full_like(t, 0.1)
+    fit = FitnessSpec(locomotion_time=LocomotionTerm(), target_speed=TargetSpeedTerm(weight=2.0, target=0.5),
+                      roll=RollTerm(weight=3.0))
+    terms = loop_terms(t, x, z, roll, np.zeros_like(t), fit, TaskSpec())
+    assert terms["fall_time_s"] is None
+    assert terms["locomotion_time"] == pytest.approx(9.5, abs=0.02)  # from settle (0.5 s) to 10 s
+    assert terms["speed_mps"] == pytest.approx(0.3)
+    assert combine(terms, fit) == pytest.approx(terms["locomotion_time"] - 2.0 * 0.2 - 3.0 * 0.1)
+
+
+@pytest.mark.slow
+def test_closed_loop_evaluation_of_the_cat():
+    from pathlib import Path
+    from dataclasses import replace
+
+    from neurodsl.tune import evaluate_chunk, job_from_problem, load_tune_spec
+
+    root = Path(__file__).resolve().parents[2]
+    p = load_tune_spec(root / "tunes" / "habu_flat.yaml")
+    job = job_from_problem(p)
+    job = replace(job, task=dict(job.task, duration=1.5), evaluation=dict(job.evaluation, seeds=[0, 1]),
+                  fitness=dict(job.fitness, cost_of_transport={"weight": 0.0}))
+    a, b = evaluate_chunk(job, [p.x0, p.x0])
+    assert a.error is None and np.isfinite(a.fitness)
+    assert a.fitness == b.fitness  # deterministic: set_variables + reset, no state carried over
+    assert [d["seed"] for d in a.terms] == [0, 1]
+    assert all("cost_of_transport" in d and d["cost_of_transport"] >= 0 for d in a.terms)
