@@ -23,7 +23,6 @@ import hashlib
 import json
 import math
 import time
-import traceback
 from dataclasses import asdict, dataclass, field
 from typing import Any, Optional
 
@@ -205,7 +204,7 @@ def _eval_network(cn, job, X, task, fit) -> list[Outcome]:
             except NumericError as e:
                 outs.append(Outcome(math.nan, [], f"NumericError: {e}"))
             except Exception as e:
-                outs.append(Outcome(math.nan, [], f"{type(e).__name__}: {e}\n{traceback.format_exc(limit=2)}"))
+                outs.append(Outcome(math.nan, [], f"{type(e).__name__}: {e}"))
     wall = (time.perf_counter() - w0) / max(1, len(X))
     for o in outs:
         o.wall_s = wall

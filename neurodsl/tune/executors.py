@@ -1,4 +1,5 @@
-"""Executors: one interface, ``map(fn, args) -> list`` (results in the order of ``args``).
+"""Executors: one interface, ``map(fn, args) -> list`` (results in the order of ``args``;
+``on_done(i)`` is called as each task finishes, for progress bars).
 
 * :class:`SerialExecutor` — in this process (``--workers 1``; tests).
 * :class:`ProcessExecutor` — a local pool of ``workers`` processes (``spawn`` by default), kept
@@ -21,7 +22,7 @@ class Executor:
     workers: int = 1
     description: str = "executor"
 
-    def map(self, fn: Callable, args: Sequence[tuple]) -> list:  # pragma: no cover - interface
+    def map(self, fn: Callable, args: Sequence[tuple], on_done: Callable[[int], None] | None = None) -> list:  # pragma: no cover
         raise NotImplementedError
 
     def close(self) -> None:
@@ -37,8 +38,13 @@ class Executor:
 class SerialExecutor(Executor):
     description = "in-process (1 worker)"
 
-    def map(self, fn, args):
-        return [fn(*a) for a in args]
+    def map(self, fn, args, on_done=None):
+        out = []
+        for i, a in enumerate(args):
+            out.append(fn(*a))
+            if on_done is not None:
+                on_done(i)
+        return out
 
 
 class ProcessExecutor(Executor):
@@ -50,8 +56,14 @@ class ProcessExecutor(Executor):
         self._pool = cf.ProcessPoolExecutor(max_workers=self.workers, mp_context=mp.get_context(start_method))
         self.description = f"local process pool ({self.workers} workers, {start_method})"
 
-    def map(self, fn, args):
+    def map(self, fn, args, on_done=None):
+        import concurrent.futures as cf
+
         futs = [self._pool.submit(fn, *a) for a in args]
+        if on_done is not None:
+            index = {f: i for i, f in enumerate(futs)}
+            for f in cf.as_completed(futs):
+                on_done(index[f])
         return [f.result() for f in futs]
 
     def close(self) -> None:
@@ -72,8 +84,14 @@ class DaskExecutor(Executor):
         self.workers = max(1, sum(int(w.get("nthreads", 1)) for w in info.get("workers", {}).values()))
         self.description = f"dask scheduler {self.client.scheduler.address} ({self.workers} worker threads)"
 
-    def map(self, fn, args):
+    def map(self, fn, args, on_done=None):
+        from distributed import as_completed
+
         futs = [self.client.submit(fn, *a, pure=False) for a in args]
+        if on_done is not None:
+            index = {f.key: i for i, f in enumerate(futs)}
+            for f in as_completed(futs):
+                on_done(index[f.key])
         return self.client.gather(futs)
 
     def close(self) -> None:

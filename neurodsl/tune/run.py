@@ -98,13 +98,21 @@ def _chunks(idx: np.ndarray, workers: int, batched: bool) -> list[np.ndarray]:
     return [c for c in np.array_split(idx, k) if len(c)]
 
 
-def evaluate_population(executor: Executor, job: EvalJob, X: np.ndarray, known: np.ndarray | None = None) -> tuple[np.ndarray, list]:
-    """Fitness of every row of ``X`` (rows with a known fitness are not evaluated again)."""
+def evaluate_population(executor: Executor, job: EvalJob, X: np.ndarray, known: np.ndarray | None = None,
+                        on_progress: Callable[[int, int], None] | None = None) -> tuple[np.ndarray, list]:
+    """Fitness of every row of ``X`` (rows with a known fitness are not evaluated again);
+    ``on_progress(done, total)`` after each finished chunk."""
     known = np.full(len(X), np.nan) if known is None else np.asarray(known, float)
     need = np.nonzero(np.isnan(known))[0]
     batched = job.task.get("name") == "network"
     parts = _chunks(need, executor.workers, batched)
-    results = executor.map(evaluate_chunk, [(job, X[p]) for p in parts])
+    done = [0]
+
+    def tick(i):
+        done[0] += len(parts[i])
+        on_progress(done[0], len(need))
+
+    results = executor.map(evaluate_chunk, [(job, X[p]) for p in parts], on_done=tick if on_progress else None)
     f = known.copy()
     outcomes: list = [None] * len(X)
     for p, res in zip(parts, results):
@@ -182,16 +190,23 @@ def _loop(problem: TuneProblem, opt: Optimizer, out: Path, G: int, history: list
         if progress:
             from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-            bar = Progress(TextColumn("[bold]tune[/] gen"), MofNCompleteColumn(), BarColumn(),
-                           TextColumn("best {task.fields[best]}  mean {task.fields[mean]}"), TimeElapsedColumn())
+            bar = Progress(TextColumn("[bold]{task.description}"), MofNCompleteColumn(), BarColumn(),
+                           TextColumn("{task.fields[info]}"), TimeElapsedColumn())
             bar.start()
-            task_id = bar.add_task("tune", total=G, completed=opt.generation, best=_fmt(opt.best_f), mean="-")
+            task_id = bar.add_task("generations", total=G, completed=opt.generation,
+                                   info=f"best {_fmt(opt.best_f)}")
+            eval_id = bar.add_task("evaluations", total=1, completed=0, info=ex.description)
         while opt.generation < G:
             g = opt.generation
             w0 = time.perf_counter()
             X = opt.ask()
             known = opt.known()
-            f, outcomes = evaluate_population(ex, job, X, known)
+            if bar is not None:
+                bar.reset(eval_id, total=int(np.isnan(known).sum()), completed=0)
+                prog = lambda k, n: bar.update(eval_id, completed=k)  # noqa: E731
+            else:
+                prog = None
+            f, outcomes = evaluate_population(ex, job, X, known, on_progress=prog)
             wall = time.perf_counter() - w0
             failed = [i for i, o in enumerate(outcomes) if o is not None and not math.isfinite(o.fitness)]
             if failed:
@@ -212,7 +227,8 @@ def _loop(problem: TuneProblem, opt: Optimizer, out: Path, G: int, history: list
             if opt.best_x is not None:
                 write_best(out, problem, opt.best_x, opt.best_f, g)
             if bar is not None:
-                bar.update(task_id, completed=opt.generation, best=_fmt(row["best_so_far"]), mean=_fmt(row["mean"]))
+                bar.update(task_id, completed=opt.generation,
+                           info=f"best {_fmt(row['best_so_far'])}  mean {_fmt(row['mean'])}  failed {len(failed)}")
             if on_generation is not None:
                 on_generation(g, row)
     finally:
