@@ -91,6 +91,7 @@ variables:
   k_stiff: {value: 0.05, min: 0.0, max: 0.5, description: passive stiffness gain of every muscle}
   l_eq: {value: 0.95, min: 0.7, max: 1.3, description: passive equilibrium length (l/L_opt)}
   lam: {value: 1.0, min: 0.3, max: 2.0, description: muscle output gain lambda}
+  k1: {value: 0.01, min: 0.005, max: 0.1, description: "width of the passive element's knee (l/L_opt), all muscles"}
   # per muscle (default: the common values above)
   ks_BRC: {value: k_stiff, min: 0.0, max: 0.5}
   leq_BRC: {value: l_eq, min: 0.7, max: 1.3}
@@ -305,6 +306,7 @@ synapses:
 
 body:
   spec: ../bodies/cat.yaml
+  muscle_model: {k1: k1}
   muscles:
     "*": {lambda: lam}
     "*.BRC": {k_stiff: ks_BRC, l_eq: leq_BRC}
@@ -323,4 +325,6 @@ body:
 monitors:
   - {populations: all, variables: [V], every: 1 ms}
 
-simulation: {duration: 10 s, dt: 1 ms, method: rk4, substeps: 1}
+# exponential midpoint (2nd order) at 0.5 ms: stable with the large conductances that load feedback
+# can produce (RK4 at 1 ms is not), 4 right-hand-side evaluations per physics step like RK4
+simulation: {duration: 10 s, dt: 1 ms, method: exp_midpoint, substeps: 2}

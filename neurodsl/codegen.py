@@ -1,5 +1,8 @@
 """Kernel generation: model IR → a Python module of numba-compiled functions.
 
+Kernels use numba's ``error_model='numpy'``: a division by zero gives inf/nan (then reported as a
+non-finite state with its name and time) instead of raising ``ZeroDivisionError`` mid-step.
+
 The module is written from the *IR* (never from user text): it contains only numeric literals,
 identifiers chosen here (``s_V``, ``p_g_NaP``, ``d_m_K``...), operators and ``math`` functions.
 It is written to a cache directory (``$NEURODSL_CACHE`` or ``~/.cache/neurodsl``) under a name
@@ -32,7 +35,7 @@ from .model import ModelIR
 
 __all__ = ["generate_module", "load_kernels", "cache_dir"]
 
-KERNEL_VERSION = "9"
+KERNEL_VERSION = "10"
 
 
 def cache_dir() -> Path:
@@ -124,34 +127,34 @@ def generate_module(groups: list[tuple[ModelIR, dict[str, int]]], transforms: li
         "import numpy as np",
         "from numba import njit",
         "",
-        "@njit(cache=True)",
+        "@njit(cache=True, error_model='numpy')",
         "def _sign(x):",
         "    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)",
         "",
-        "@njit(cache=True, inline='always')",
+        "@njit(cache=True, inline='always', error_model='numpy')",
         "def _pow2(x):",
         "    return x * x",
         "",
-        "@njit(cache=True, inline='always')",
+        "@njit(cache=True, inline='always', error_model='numpy')",
         "def _pow3(x):",
         "    return x * x * x",
         "",
-        "@njit(cache=True, inline='always')",
+        "@njit(cache=True, inline='always', error_model='numpy')",
         "def _pow4(x):",
         "    x2 = x * x",
         "    return x2 * x2",
         "",
-        "@njit(cache=True)",
+        "@njit(cache=True, error_model='numpy')",
         "def outputs(t, y, P, out, layout):",
         f"    ({sig_args}{',' if G == 1 else ''}) = layout",
     ]
     for g, (ir, _) in enumerate(groups):
         L += _output_code(g, ir)
-    L += ["", "@njit(cache=True)", "def derivs(t, y, P, G, dydt, lin, want_lin, layout):",
+    L += ["", "@njit(cache=True, error_model='numpy')", "def derivs(t, y, P, G, dydt, lin, want_lin, layout):",
           f"    ({sig_args}{',' if G == 1 else ''}) = layout"]
     for g, (ir, chans) in enumerate(groups):
         L += _group_code(g, ir, chans, lin=True)
-    L += ["", "@njit(cache=True)", "def transforms(t, u, FP, fbv):"]
+    L += ["", "@njit(cache=True, error_model='numpy')", "def transforms(t, u, FP, fbv):"]
     if not transforms:
         L.append("    return")
     for j, (e, refs) in enumerate(transforms):
@@ -163,7 +166,7 @@ def generate_module(groups: list[tuple[ModelIR, dict[str, int]]], transforms: li
 # The network-independent part of every kernel module: input summation, tables, integrators.
 GENERIC = '''
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def table_value(tab_t, tab_v, tab_n, tab_hold, b, j, t):
     n = tab_n[j]
     if n == 1 or t <= tab_t[j, 0]:
@@ -185,7 +188,7 @@ def table_value(tab_t, tab_v, tab_n, tab_hold, b, j, t):
     return tab_v[b, j, lo] + (tab_v[b, j, hi] - tab_v[b, j, lo]) * (t - t0) / (t1 - t0)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, want_lin=True, fresh_fb=True):
     (P, W, syn_src, syn_tgt, syn_ch, tab_t, tab_v, tab_n, tab_hold, drv_tab, dg_drv, dg_tgt,
      dg_ch, DG, u_tab, u_ext, FP, fbt_path, fbt_tgt, fbt_ch, FW, layout) = net
@@ -211,14 +214,14 @@ def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, want_lin=True, f
     derivs(t, yb, Pb, G, dydt, lin, want_lin, layout)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def _phi(z):
     if abs(z) < 1e-6:
         return 1.0 - 0.5 * z
     return (1.0 - math.exp(-z)) / z
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def step_member(yb, t, h, nsub, method, b, net, ext, work):
     out, G, dydt, lin, u, fbv, dv, k1, k2, k3, k4, ys = work
     S = yb.shape[0]
@@ -258,7 +261,7 @@ def step_member(yb, t, h, nsub, method, b, net, ext, work):
     return -1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def advance(Y, t, h, nsub, method, net, ext, work, status):
     """One macro step (nsub substeps of h) for every batch member; status[b] = bad index or -1."""
     bad = False
@@ -269,7 +272,7 @@ def advance(Y, t, h, nsub, method, net, ext, work, status):
     return bad
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def run(Y, t0, h, nsub, method, nsteps, rec_every, rec_state, rec_out, buf_state, buf_out,
         net, ext, work, status, fail_step):
     """Integrate nsteps macro steps; record every rec_every steps (the initial state included)."""
@@ -305,7 +308,7 @@ def run(Y, t0, h, nsub, method, nsteps, rec_every, rec_state, rec_out, buf_state
                 break
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def couple_step(Y, t, h, nsub, method, net, ext, work, status, sens, sidx, scale, mn, u, out):
     """Closed-loop network step: sensors -> ext, advance, motoneuron outputs -> u (one call)."""
     for j in range(sidx.shape[0]):
@@ -318,13 +321,13 @@ def couple_step(Y, t, h, nsub, method, net, ext, work, status, sens, sidx, scale
     return bad
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def rhs_member(t, yb, b, net, ext, work, dydt):
     out, G, _d, lin, u, fbv, dv, k1, k2, k3, k4, ys = work
     evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def outputs_member(t, yb, b, net, out):
     outputs(t, yb, net[0][b], out, net[21])
 '''

@@ -192,7 +192,13 @@ class ClosedLoop:
         names = self.cat.muscle_names
         self._P0 = self.cat.muscles.P.copy()
         rows, diags = [], []
+        self._C0 = self.cat.muscles.C.copy()
         for pat, param, expr, where in net.body_params:
+            if pat == "<model>":
+                from .body.muscles import _C_NAMES
+
+                rows.append((None, _C_NAMES.index(param), expr))
+                continue
             idx = np.array([i for i, n in enumerate(names) if fnmatch.fnmatchcase(n, pat)], dtype=np.int64)
             if idx.size == 0:
                 diags.append(where.diag(net.sources, f"no muscle of the body matches '{pat}'"
@@ -211,11 +217,15 @@ class ClosedLoop:
         rows = self._body_rows if rows is None else rows
         if not rows:
             return
-        P = self.cat.muscles.P
+        P, C = self.cat.muscles.P, self.cat.muscles.C
         P[:] = self._P0
+        C[:] = self._C0
         env = self.cn.variables[0]
         for idx, row, expr in rows:
-            P[row, idx] = float(evaluate(expr, env))  # in place: the muscle kernel reads this array
+            if idx is None:
+                C[row] = float(evaluate(expr, env))  # a constant shared by all muscles
+            else:
+                P[row, idx] = float(evaluate(expr, env))  # in place: the muscle kernel reads this array
 
     def set_variables(self, values: Mapping[str, float] | None) -> None:
         """New values of named variables for network and body (no recompilation)."""

@@ -27,7 +27,7 @@ def names_and_bounds(net):
     keep = []
     for n, v in net.variables.items():
         if n.startswith(("f_", "h_", "ks_", "leq_")) or n in ("d", "c_rgf", "c_rge", "tau_rg", "alpha", "beta",
-                                                             "w_Ia", "w_load", "lam", "w_inab", "c_pf"):
+                                                             "w_Ia", "w_load", "lam", "w_inab", "c_pf", "k1"):
             lo = v.min if v.min is not None else 0.0
             hi = v.max if v.max is not None else 4.0
             keep.append((n, lo, hi))
@@ -55,7 +55,7 @@ def fitness_of(res, window=0.5):
         else:
             loco = 0.0
     dist = float(x[-1] - x[0])
-    return best + 0.1 * float(t[-1]) + max(0.0, min(dist, 10.0)), {"loco_s": best, "survived_s": float(t[-1]),
+    return best + 0.5 * max(0.0, min(dist, 10.0)), {"loco_s": best, "survived_s": float(t[-1]),
                                                                      "distance_m": dist, "fell": fell}
 
 

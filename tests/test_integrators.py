@@ -41,4 +41,18 @@ def test_non_finite_state_is_reported_with_time_and_variable(tmp_path):
     with pytest.raises(nd.NumericError) as ei:
         nd.simulate(spec, duration="5 ms", dt="0.1 ms", method="rk4")
     assert ei.value.variable == "A.x"
+    assert ei.value.time_ms == pytest.approx(1.0)
     assert 0.5 < ei.value.time_ms <= 1.5
+
+
+def test_division_by_zero_is_a_numeric_error_not_a_crash(tmp_path):
+    """Kernels use numpy semantics: 1/0 gives inf, reported with the variable and the time."""
+    spec = tmp_path / "div.yaml"
+    spec.write_text(
+        "models:\n  pole:\n    state: {x: {init: 0.0}}\n    parameters: {r: 1 1/ms}\n"
+        "    equations: ['dx/dt = r / x']\n    output: x\n"
+        "populations:\n  A: {model: pole}\n")
+    with pytest.raises(nd.NumericError) as ei:
+        nd.simulate(spec, duration="50 ms", dt="1 ms", method="euler")
+    assert ei.value.variable == "A.x"
+    assert ei.value.time_ms == pytest.approx(1.0)

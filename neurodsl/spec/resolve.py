@@ -732,6 +732,11 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
             continue
         if spec.body.spec:
             body_spec = str((Path(doc.file).parent / spec.body.spec))
+        for pn, pv in spec.body.muscle_model.items():
+            bw = Where(doc.file, ("body", "muscle_model", pn))
+            v = _parse_value(pv, bw, sources, c, var_names, None, f"muscle model constant '{pn}'")
+            if v is not None:
+                body_params.append(("<model>", pn, v.expr, bw))
         for pat, params in spec.body.muscles.items():
             for pn, pv in params.items():
                 bw = Where(doc.file, ("body", "muscles", pat, pn))

@@ -235,6 +235,8 @@ class BodyBindingSpec(StrictModel):
 
     spec: Optional[str] = Field(None, description="body spec file, relative to this file (default: bodies/cat.yaml)")
     muscles: dict[str, dict[Literal["F_max", "k_stiff", "l_eq", "lambda"], ValueLike]] = Field(default_factory=dict)
+    muscle_model: dict[Literal["k1"], ValueLike] = Field(
+        default_factory=dict, description="constants shared by all muscles, e.g. k1 (width of F_P's knee, l/L_opt)")
 
 
 class SimulationSpec(StrictModel):
