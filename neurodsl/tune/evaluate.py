@@ -55,6 +55,7 @@ class Outcome:
     terms: list = field(default_factory=list)  # per seed (body) or one dict (network)
     error: Optional[str] = None
     wall_s: float = 0.0
+    cpu_s: float = 0.0  # CPU time of this process for the evaluation (wall_s minus waiting for a core)
 
 
 def job_from_problem(problem) -> EvalJob:
@@ -84,7 +85,8 @@ def _cached(job: EvalJob):
         else:
             from ..coupling import ClosedLoop
 
-            loop = ClosedLoop(job.network_path, task=task.name, variables=job.fixed, **task.options)
+            loop = ClosedLoop(job.network_path, task=task.name, variables=job.fixed, method=task.method,
+                              substeps=task.substeps, **task.options)
             _CACHE[k] = loop
     return _CACHE[k]
 
@@ -100,7 +102,13 @@ def evaluate_chunk(job: EvalJob, X) -> list[Outcome]:
         return [Outcome(math.nan, [], msg) for _ in range(len(X))]
     if task.name == "network":
         return _eval_network(model, job, X, task, fit)
-    return [_eval_loop(model, job, x, task, ev, fit) for x in X]
+    out = []
+    for x in X:
+        c0 = time.process_time()
+        o = _eval_loop(model, job, x, task, ev, fit)
+        o.cpu_s = time.process_time() - c0
+        out.append(o)
+    return out
 
 
 def _vars(job: EvalJob, x) -> dict[str, float]:
@@ -192,14 +200,15 @@ def _eval_network(cn, job, X, task, fit) -> list[Outcome]:
         return out
 
     dur = f"{task.duration} s"
+    kw = {"method": task.method, "substeps": task.substeps}
     try:
-        res = simulate(cn, duration=dur, variables=[_vars(job, x) for x in X])
+        res = simulate(cn, duration=dur, variables=[_vars(job, x) for x in X], **kw)
         outs = outcomes(res, range(len(X)))
     except Exception:
         outs = []
         for x in X:  # isolate the failing members
             try:
-                res = simulate(cn, duration=dur, variables=[_vars(job, x)])
+                res = simulate(cn, duration=dur, variables=[_vars(job, x)], **kw)
                 outs += outcomes(res, [0])
             except NumericError as e:
                 outs.append(Outcome(math.nan, [], f"NumericError: {e}"))

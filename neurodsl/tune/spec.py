@@ -116,6 +116,8 @@ class TaskSpec(_Strict):
     fall_height_fraction: float = Field(0.6, gt=0, lt=1)
     fall_angle: Angle = Field(math.radians(45.0), gt=0)
     stop_on_fall: bool = True
+    method: Optional[str] = Field(None, description="neural integrator (default: the network spec's)")
+    substeps: Optional[int] = Field(None, ge=1, description="neural steps per physics step (default: the spec's)")
 
 
 class EvaluationSpec(_Strict):
@@ -261,6 +263,11 @@ def _resolve(doc: Document, text: str, base: Path) -> TuneProblem:
         c.add(src.diag(("task", "name"), f"unknown task '{spec.task.name}'" + did_you_mean(spec.task.name, tasks)
                        + f" (tasks: {', '.join(sorted(tasks))})"))
     else:
+        from ..compile import METHODS
+
+        if spec.task.method is not None and spec.task.method not in METHODS:
+            c.add(src.diag(("task", "method"), f"unknown method '{spec.task.method}'"
+                           + did_you_mean(spec.task.method, METHODS) + f" (methods: {', '.join(METHODS)})"))
         allowed = tasks[spec.task.name]
         for k in spec.task.options:
             if k not in allowed:

@@ -79,7 +79,12 @@ def test_generation_wall_time_2_workers_vs_1():
         "generation_s_1_worker_300": t1 / n * 300, "generation_s_2_workers_300": t2 / n * 300,
         "speedup": t1 / t2, "real_time_factor_per_worker": 10.0 * n / t1,
         "failed": int(np.isnan(f1).sum()),
+        "cpu_s_per_individual_1_worker": float(np.mean([o.cpu_s for o in o1])),
+        "cpu_s_per_individual_2_workers": float(np.mean([o.cpu_s for o in o2])),
+        "load_average_1min_at_end": os.getloadavg()[0], "cores": os.cpu_count(),
     })
+    # with the cores to themselves, 2 workers take the CPU time of the generation / 2
+    out["generation_s_2_free_cores_300_from_cpu"] = out["cpu_s_per_individual_2_workers"] * 300 / 2
     # the GA as configured (3 initial conditions, early stop at a fall) on its initial population
     pg, jg = _job(full=False)
     Xg = _population(pg, n)
@@ -88,6 +93,7 @@ def test_generation_wall_time_2_workers_vs_1():
         tg, fg, og = _time(ex, jg, Xg)
     falls = [d["fall_time_s"] for o in og for d in o.terms]
     out.update({"configured_ga_generation_s_2_workers_300": tg / n * 300,
+                "configured_ga_cpu_s_per_individual": float(np.mean([o.cpu_s for o in og])),
                 "configured_ga_mean_simulated_s_per_run": float(np.mean([d["t_end_s"] for o in og for d in o.terms])),
                 "configured_ga_fallen_runs": sum(x is not None for x in falls), "configured_ga_runs": len(falls)})
     print(json.dumps(out, indent=1))
