@@ -185,3 +185,36 @@ def test_cli_tune_and_resume(tmp_path):
     r = CliRunner().invoke(app, ["tune", "--apply", str(tmp_path / "c"), "--to", str(tmp_path / "m.yaml")])
     assert r.exit_code == 0, r.output
     assert (tmp_path / "m.yaml").exists()
+
+
+@pytest.mark.slow
+def test_sigkill_of_a_real_run_then_resume(full_run, tmp_path):
+    """A tuning process killed with SIGKILL at a random moment; --resume gives the uninterrupted result."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    spec = _spec(tmp_path)
+    out = tmp_path / "killed"
+    code = (f"from neurodsl.tune import run_tuning\n"
+            f"if __name__ == '__main__':\n"
+            f"    run_tuning({str(spec)!r}, {str(out)!r}, workers=1, progress=False, plot=False)\n")
+    proc = subprocess.Popen([sys.executable, "-c", code], env=dict(os.environ))
+    t0 = time.time()
+    while time.time() - t0 < 60:
+        try:
+            if load_checkpoint(out)["generation"] >= 2:
+                break
+        except Exception:
+            pass
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert proc.returncode == -signal.SIGKILL  # it was killed, not finished
+    done = load_checkpoint(out)["generation"]
+    assert 2 <= done < 4  # finished generations survived the kill
+    res = resume_tuning(out, workers=1, progress=False, plot=False)
+    np.testing.assert_array_equal(res.best_x, full_run.best_x)
+    assert [r["mean"] for r in res.history] == [r["mean"] for r in full_run.history]
