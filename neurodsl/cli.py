@@ -106,11 +106,12 @@ def info(spec: Path, as_json: bool = typer.Option(False, "--json", help="machine
     from rich.table import Table
 
     t = Table(title=f"{net.name} ({spec})")
-    for col in ("circuit", "neurons", "interneurons", "synapses", "drive inputs", "feedback inputs", "PF-part parameters"):
+    for col in ("circuit", "neurons", "interneurons", "synapses", "drive in", "feedback in", "free params",
+                "PF-part params"):
         t.add_column(col)
     for k, v in c.items():
         t.add_row(k, str(v["neurons"]), str(v["interneurons"]), str(v["synapses"]), str(v["drive_inputs"]),
-                  str(v["feedback_inputs"]), str(v.get("pf_parameters", 0)))
+                  str(v["feedback_inputs"]), str(v.get("free_parameters", 0)), str(v.get("pf_parameters", 0)))
     con = Console()
     con.print(t)
     con.print(f"free parameters (named variables): {c['total']['free_parameters']}; models: {', '.join(data['models'])}")

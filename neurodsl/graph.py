@@ -163,6 +163,30 @@ def counts(net: ResolvedNetwork) -> dict:
         if role.get(n) == "PF" and p.params:
             bucket(p.instance).setdefault("pf_parameters", 0)
             bucket(p.instance)["pf_parameters"] += len(p.params)
+    # free parameters: the named variables each circuit instance's values depend on
+    from .expr import free_symbols
+
+    used: dict[str, set] = {}
+
+    def use(inst, expr):
+        used.setdefault(inst or "(top level)", set()).update(x for x in free_symbols(expr) if x in net.variables)
+
+    for s in net.synapses:
+        src_i, tgt_i = net.populations[s.source].instance, net.populations[s.target].instance
+        use(tgt_i if src_i == tgt_i else "(between instances)", s.weight)
+    for d in net.drives.values():
+        for tgt, g, _ in d.targets:
+            use(net.populations[tgt].instance, g)
+    for f in net.feedback.values():
+        for tgt, w, _ in f.targets:
+            use(net.populations[tgt].instance, w)
+        for e in f.params.values():
+            use(f.instance, e)
+    for p in net.populations.values():
+        for v in list(p.params.values()) + list(p.init.values()):
+            use(p.instance, v.expr)
+    for k, names in used.items():
+        bucket(k)["free_parameters"] = len(names)
     for b in out.values():
         b.setdefault("pf_parameters", 0)
     total = {k: sum(v[k] for v in out.values()) for k in
