@@ -52,5 +52,6 @@ def register(app: typer.Typer) -> None:
             res = run_tuning(tunespec, out, workers=workers, scheduler=scheduler, generations=generations,
                              progress=show)
         h = res.history[-1] if res.history else {}
+        mean = "-" if h.get("mean") is None else f"{h['mean']:.4g}"
         typer.echo(f"{res.generations} generations; best fitness {res.best_fitness:.4g} "
-                   f"(last generation: mean {h.get('mean')}, {h.get('failed', 0)} failed); wrote {res.out_dir}/best.yaml")
+                   f"(last generation: mean {mean}, {h.get('failed', 0)} failed); wrote {res.out_dir}/best.yaml")

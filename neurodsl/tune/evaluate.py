@@ -137,9 +137,13 @@ def _eval_loop(loop, job, x, task, ev, fit) -> Outcome:
         return Outcome(math.nan, [], f"{type(e).__name__}: {e}", time.perf_counter() - w0)
 
 
-def run_loop_terms(loop, task, fit) -> dict:
+def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
     """One closed-loop run from the current (reset) state, sampled every ``task.record_every`` physics
-    steps, stopped at a fall when ``task.stop_on_fall``; returns the fitness terms."""
+    steps, stopped at a fall when ``task.stop_on_fall``; returns the fitness terms.
+
+    With ``early_stop`` and the fitness made of ``locomotion_time`` in ``mode: from_start`` alone, the
+    run also stops at the first too-slow window (checked every 0.1 s): the fitness is settled there,
+    and is the same as that of the full run."""
     cat = loop.cat
     names = cat.sensor_names
     cols = [names.index(n) for n in ("torso.x", "torso.z", "torso.roll", "torso.pitch")]
@@ -161,6 +165,14 @@ def run_loop_terms(loop, task, fit) -> dict:
     check_every = max(1, int(round(0.1 / (every * loop.dt_ms / 1000.0))))
     r = 1
     z_ref = None
+    # mode from_start with no other term: once a window is too slow the fitness is settled
+    loco = fit.locomotion_time
+    only_loco = loco is not None and all(getattr(fit, k) is None for k in ("target_speed", "roll",
+                                                                         "cost_of_transport", "period"))
+    stop_slow = early_stop and only_loco and loco.mode == "from_start"
+    if stop_slow:
+        dt_rec = every * loop.dt_ms / 1000.0
+        lag = max(1, int(round(loco.window / dt_rec)))
     while r < nrec:
         loop.step(every)
         cat.read_sensors(s)
@@ -174,6 +186,9 @@ def run_loop_terms(loop, task, fit) -> dict:
             row = buf[r - 1]
             if (row[1] < task.fall_height_fraction * z_ref or abs(row[2]) > task.fall_angle
                     or abs(row[3]) > task.fall_angle):
+                break
+        if stop_slow and r % check_every == 0 and r - 1 - lag >= 0 and ts[r - 1] >= loco.settle + loco.window - 1e-9:
+            if (buf[r - 1, 0] - buf[r - 1 - lag, 0]) / (ts[r - 1] - ts[r - 1 - lag]) < loco.min_speed:
                 break
     b = buf[:r]
     return loop_terms(ts[:r], b[:, 0], b[:, 1], b[:, 2], b[:, 3], fit, task,

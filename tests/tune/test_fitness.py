@@ -83,3 +83,26 @@ def test_closed_loop_evaluation_of_the_cat():
     assert a.fitness == b.fitness  # deterministic: set_variables + reset, no state carried over
     assert [d["seed"] for d in a.terms] == [0, 1]
     assert all("cost_of_transport" in d and d["cost_of_transport"] >= 0 for d in a.terms)
+
+
+@pytest.mark.slow
+def test_early_stops_do_not_change_the_fitness():
+    from pathlib import Path
+
+    from neurodsl.coupling import ClosedLoop
+    from neurodsl.tune.evaluate import run_loop_terms
+    from neurodsl.tune.spec import FitnessSpec, LocomotionTerm, TaskSpec
+
+    root = Path(__file__).resolve().parents[2]
+    fit = FitnessSpec(locomotion_time=LocomotionTerm(mode="from_start", settle=0.0))
+    full_task = TaskSpec(duration=2.0, stop_on_fall=False)
+    # suspended: the torso never moves, so the first window is too slow and the run stops there
+    # flat: the (untuned) cat falls; the run stops at the fall
+    for name in ("suspended", "flat"):
+        loop = ClosedLoop(root / "networks" / "habu2019_cat.yaml", task=name, variables={"w_load": 1.0})
+        loop.reset(seed=0)
+        short = run_loop_terms(loop, TaskSpec(duration=2.0), fit)
+        loop.reset(seed=0)
+        full = run_loop_terms(loop, full_task, fit, early_stop=False)
+        assert short["locomotion_time"] == full["locomotion_time"]
+        assert short["t_end_s"] == full["t_end_s"] if full["fall_time_s"] is not None else short["t_end_s"] < 1.0
