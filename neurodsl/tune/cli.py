@@ -29,6 +29,7 @@ def register(app: typer.Typer) -> None:
         apply: Optional[Path] = typer.Option(None, "--apply", help="tuning directory whose best values to write ..."),
         to: Optional[Path] = typer.Option(None, "--to", help="... into this copy of its network spec"),
         progress: bool = typer.Option(True, help="show a progress bar"),
+        dry_run: bool = typer.Option(False, "--dry-run", help="check the spec and list the parameters; run nothing"),
     ) -> None:
         """Tune named variables of a network with the paper's GA (or CMA-ES); checkpointed, resumable."""
         from ..errors import SpecError
@@ -40,6 +41,11 @@ def register(app: typer.Typer) -> None:
             ck = load_checkpoint(apply)
             p = apply_to_spec(ck["network_path"], apply, to)
             typer.echo(f"wrote {p} with the best values of {apply} (fitness {ck['best_fitness']:.4g})")
+            return
+        if dry_run:
+            if tunespec is None:
+                raise SpecError("--dry-run needs a tuning spec")
+            _describe(tunespec)
             return
         show = progress and sys.stderr.isatty()
         if resume is not None:
@@ -55,3 +61,26 @@ def register(app: typer.Typer) -> None:
         mean = "-" if h.get("mean") is None else f"{h['mean']:.4g}"
         typer.echo(f"{res.generations} generations; best fitness {res.best_fitness:.4g} "
                    f"(last generation: mean {mean}, {h.get('failed', 0)} failed); wrote {res.out_dir}/best.yaml")
+
+
+def _describe(path: Path) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    from .spec import load_tune_spec
+
+    p = load_tune_spec(path)
+    o, t = p.spec.optimizer, p.spec.task
+    tab = Table(title=f"{path}: {p.dim} parameters of {p.network_path}")
+    for col in ("parameter", "lo", "hi", "start"):
+        tab.add_column(col, justify="left" if col == "parameter" else "right")
+    for n, lo, hi, x in zip(p.names, p.lo, p.hi, p.x0):
+        tab.add_row(n, f"{lo:g}", f"{hi:g}", f"{x:g}")
+    con = Console()
+    con.print(tab)
+    if p.fixed:
+        con.print("fixed: " + ", ".join(f"{k} = {v:g}" for k, v in p.fixed.items()))
+    terms = [k for k, v in p.fitness.model_dump().items() if v is not None]
+    con.print(f"optimizer {o.method}: population {o.population}, generations {o.generations}, seed {o.seed}; "
+              f"task {t.name}, {t.duration:g} s x {len(p.spec.evaluation.seeds)} initial conditions; "
+              f"fitness: {', '.join(terms)}")

@@ -33,7 +33,7 @@ from typing import Any, Callable, Optional
 import numpy as np
 
 from ..errors import SpecError
-from .evaluate import EvalJob, Outcome, evaluate_chunk, job_from_problem
+from .evaluate import EvalJob, evaluate_chunk, job_from_problem
 from .executors import Executor, make_executor
 from .optim import Optimizer, make_optimizer, optimizer_class
 from .spec import TuneProblem, load_tune_spec, load_tune_text

@@ -175,6 +175,10 @@ def test_cli_tune_and_resume(tmp_path):
         pass
 
     spec = _spec(tmp_path)
+    r = CliRunner().invoke(app, ["tune", str(spec), "--dry-run"])
+    assert r.exit_code == 0, r.output
+    assert "2 parameters" in r.output and "w_rg_in" in r.output and "fitness: period" in r.output
+    assert not (tmp_path / "c").exists()
     r = CliRunner().invoke(app, ["tune", str(spec), "--out", str(tmp_path / "c"), "--workers", "1",
                                  "--generations", "2"])
     assert r.exit_code == 0, r.output
