@@ -363,6 +363,11 @@ def _register_plugins() -> None:
         return
     body_cli.register(app)
     app._body_registered = True
+    try:
+        from . import compare_cli
+    except ImportError:  # pragma: no cover
+        return
+    compare_cli.register(app)
 
 
 def main(argv: list[str] | None = None) -> None:
