@@ -176,6 +176,10 @@ def resume_tuning(out_dir: str | Path, *, generations: int | None = None, worker
                         f"{problem.network_path} changed?); cannot resume")
     opt = optimizer_class(ck["optimizer"]).from_state(ck["optimizer_state"])
     G = int(generations or ck["target_generations"])
+    fl = out / "failures.jsonl"
+    if fl.exists():  # drop lines of the generation that was interrupted: it is evaluated again
+        keep = [ln for ln in fl.read_text().splitlines() if ln.strip() and json.loads(ln)["generation"] < opt.generation]
+        _atomic_write(fl, "".join(ln + "\n" for ln in keep).encode())
     return _loop(problem, opt, out, G, list(ck["history"]), workers, scheduler, executor, progress, plot,
                  on_generation)
 
