@@ -222,3 +222,29 @@ def test_sigkill_of_a_real_run_then_resume(full_run, tmp_path):
     res = resume_tuning(out, workers=1, progress=False, plot=False)
     np.testing.assert_array_equal(res.best_x, full_run.best_x)
     assert [r["mean"] for r in res.history] == [r["mean"] for r in full_run.history]
+
+
+def test_failure_log_of_an_interrupted_generation_is_not_duplicated(tmp_path, monkeypatch):
+    import neurodsl.tune.run as run_mod
+
+    p = tmp_path / "bad.yaml"
+    p.write_text(SPEC.replace("METHOD", "ga").replace("  d: spec", "  d: [0.5, 1.0e300]").replace(
+        "generations: 4", "generations: 3"))
+    ref = run_tuning(p, tmp_path / "ref", workers=1, progress=False, plot=False)
+    ref_lines = (tmp_path / "ref" / "failures.jsonl").read_text().splitlines()
+    real = run_mod._checkpoint
+    calls = []
+
+    def dying(*a, **k):  # killed after logging generation 1's failures, before its checkpoint
+        calls.append(1)
+        if len(calls) == 2:
+            raise _Killed()
+        return real(*a, **k)
+
+    monkeypatch.setattr(run_mod, "_checkpoint", dying)
+    with pytest.raises(_Killed):
+        run_tuning(p, tmp_path / "k", workers=1, progress=False, plot=False)
+    monkeypatch.setattr(run_mod, "_checkpoint", real)
+    res = resume_tuning(tmp_path / "k", workers=1, progress=False, plot=False)
+    assert (tmp_path / "k" / "failures.jsonl").read_text().splitlines() == ref_lines
+    np.testing.assert_array_equal(res.best_x, ref.best_x)
