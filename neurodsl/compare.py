@@ -7,7 +7,8 @@
 
 CLI: ``neurodsl compare SPEC... --task suspended|flat [--duration S] [--tune-budget N] --out DIR``
 (``neurodsl.compare_cli``).  Writes ``compare.md``, ``compare.csv``, ``compare.json`` and figures
-``compare_activity.png``, ``compare_counts.png``, ``compare_joints.png`` to DIR, and every run's traces
+``compare_activity.png``, ``compare_counts.png``, ``compare_joints.png`` (and ``compare_limb.png``
+when a spec runs on the single-joint limb) to DIR, and every run's traces
 under ``DIR/runs/<spec>``.
 
 Body: a spec whose ``motors`` drive only ``flexor`` and ``extensor`` runs on the Markin 2010
@@ -51,7 +52,7 @@ import numpy as np
 
 from .errors import SpecError
 
-__all__ = ["compare", "structure", "pf_sequence", "ComparisonResult", "COLUMNS", "LIMB_MUSCLES", "uses_limb"]
+__all__ = ["compare", "structure", "pf_sequence", "plot_limb_run", "ComparisonResult", "COLUMNS", "LIMB_MUSCLES", "uses_limb"]
 
 LIMB_MUSCLES = {"flexor", "extensor"}
 LEGS = ("LF", "RF", "LH", "RH")
@@ -416,6 +417,10 @@ def plot_comparison(rows: list[dict], runs: list, out: Path, transient: float = 
     fig.savefig(p, dpi=110)
     plt.close(fig)
     files.append(p)
+    for row, r in zip(rows, runs):
+        if row["body"] == "single-joint limb":
+            files.append(plot_limb_run(r, out / "compare_limb.png", cycles=2, period=row["period_s"] or 1.0))
+            break
     # counts
     keys = ["neurons_per_leg", "interneurons_per_leg", "pf_parameters_per_leg", "pf_variables", "free_parameters"]
     fig, ax = plt.subplots(figsize=(8, 3.2))
@@ -449,3 +454,41 @@ def plot_comparison(rows: list[dict], runs: list, out: Path, transient: float = 
         plt.close(fig)
         files.append(p)
     return files
+
+
+def plot_limb_run(r, path: Path, cycles: int = 2, period: float = 1.0) -> Path:
+    """The single-joint limb in closed loop over the last ``cycles`` periods: RG, PF and Mn outputs,
+    joint angle and muscle forces, stance (ω > 0) shaded — the layout of the reference's Fig. 10."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    k = r.t >= r.t[-1] - cycles * period
+    t = r.t[k] - r.t[k][0]
+    st = r.sensor("joint.velocity")[k] > 0
+    fig, axes = plt.subplots(4, 1, figsize=(8, 7.5), sharex=True)
+    panels = [(("RG-F", "RG-E"), "RG"), (("PF-F", "PF-E"), "PF"), (("Mn-F", "Mn-E"), "Mn")]
+    for ax, (pops, lab) in zip(axes[:3], panels):
+        for p, c in zip(pops, ("tab:blue", "tab:red")):
+            ax.plot(t, r.output(p)[k], color=c, lw=1.2, label=p)
+        ax.set_ylabel(lab)
+        ax.legend(fontsize=7, loc="upper right")
+    ax = axes[3]
+    ax.plot(t, r.sensor("joint.angle")[k], color="k", lw=1.2, label="q (rad)")
+    ax.set_ylabel("limb angle (rad)")
+    ax2 = ax.twinx()
+    ax2.plot(t, r.sensor("flexor.force")[k], color="tab:blue", lw=0.8, ls="--", label="F flexor")
+    ax2.plot(t, r.sensor("extensor.force")[k], color="tab:red", lw=0.8, ls="--", label="F extensor")
+    ax2.set_ylabel("force (N)")
+    ax2.legend(fontsize=7, loc="upper right")
+    for a in axes:
+        lo, hi = a.get_ylim()
+        a.fill_between(t, lo, hi, where=st, color="0.85", zorder=0, step="post")
+        a.set_ylim(lo, hi)
+    axes[-1].set_xlabel("t (s); grey: stance (ω > 0)")
+    fig.suptitle("Markin 2010 CPG on the single-joint limb (Ia, II, Ib feedback)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
