@@ -167,7 +167,7 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
     z_ref = None
     # mode from_start with no other term: once a window is too slow the fitness is settled
     loco = fit.locomotion_time
-    only_loco = loco is not None and all(getattr(fit, k) is None for k in ("target_speed", "roll",
+    only_loco = loco is not None and all(getattr(fit, k) is None for k in ("survival", "target_speed", "roll",
                                                                          "cost_of_transport", "period"))
     stop_slow = early_stop and only_loco and loco.mode == "from_start"
     if stop_slow:

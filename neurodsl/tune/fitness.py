@@ -1,6 +1,6 @@
 """Fitness of one evaluation, from the traces of a run (maximised).
 
-``fitness = w_t·t  −  w_v·|v̄ − v*|  −  w_r·mean|roll|  −  w_c·CoT  −  w_p·|T − T*|/T*``
+``fitness = w_t·t  +  w_s·t_up  −  w_v·|v̄ − v*|  −  w_r·mean|roll|  −  w_c·CoT  −  w_p·|T − T*|/T*``
 
 with every weight ≥ 0 and only the terms the tuning spec names:
 
@@ -14,6 +14,8 @@ with every weight ≥ 0 and only the terms the tuning spec names:
   ``mode: from_start`` only the one starting with the first window considered (the paper's counter
   that stops when the cat slows down).  A fall ends locomotion: the torso below
   ``fall_height_fraction`` of its height at 0.5 s, or |roll| or |pitch| above ``fall_angle``.
+* **survival** ``t_up`` (s): the time until the fall (or the whole run) — a signal while every
+  candidate still falls before it could walk (then ``t`` = 0 for all and roulette is uniform).
 * **target_speed** ``|v̄ − v*|`` (m/s), ``v̄`` = mean forward speed from ``settle`` to the fall/end.
 * **roll** mean |torso roll| (rad) over the same interval.
 * **cost_of_transport** ``Σ_muscles ∫ F·|dL/dt| dt / (m g Δx)`` (dimensionless; F and dL/dt
@@ -84,7 +86,7 @@ def loop_terms(t, x, z, roll, pitch, fitness, task, power=None, mass: float = 6.
     """Every fitness term of a closed-loop run (raw values, before weights)."""
     ft = fall_time(t, z, roll, pitch, task.fall_height_fraction, task.fall_angle)
     t_end = ft if ft is not None else float(t[-1])
-    terms: dict = {"fall_time_s": ft, "t_end_s": t_end}
+    terms: dict = {"fall_time_s": ft, "t_end_s": t_end, "t_start_s": float(t[0])}
     loco = fitness.locomotion_time
     settle = loco.settle if loco is not None else 0.5
     if loco is not None:
@@ -124,6 +126,8 @@ def combine(terms: dict, fitness) -> float:
     f = 0.0
     if fitness.locomotion_time is not None:
         f += fitness.locomotion_time.weight * terms["locomotion_time"]
+    if fitness.survival is not None:
+        f += fitness.survival.weight * (terms["t_end_s"] - terms.get("t_start_s", 0.0))
     if fitness.target_speed is not None:
         f -= fitness.target_speed.weight * terms["target_speed"]
     if fitness.roll is not None:

@@ -135,6 +135,10 @@ class LocomotionTerm(_Strict):
     mode: Literal["longest", "from_start"] = "longest"
 
 
+class SurvivalTerm(_Strict):
+    weight: float = Field(1.0, ge=0)
+
+
 class TargetSpeedTerm(_Strict):
     weight: float = Field(1.0, ge=0)
     target: Speed
@@ -157,6 +161,7 @@ class PeriodTerm(_Strict):
 
 class FitnessSpec(_Strict):
     locomotion_time: Optional[LocomotionTerm] = None
+    survival: Optional[SurvivalTerm] = None
     target_speed: Optional[TargetSpeedTerm] = None
     roll: Optional[RollTerm] = None
     cost_of_transport: Optional[CotTerm] = None

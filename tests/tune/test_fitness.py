@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from neurodsl.tune.fitness import combine, fall_time, locomotion_time, loop_terms
-from neurodsl.tune.spec import FitnessSpec, LocomotionTerm, RollTerm, TargetSpeedTerm, TaskSpec
+from neurodsl.tune.spec import FitnessSpec, LocomotionTerm, RollTerm, SurvivalTerm, TargetSpeedTerm, TaskSpec
 
 
 def _walk(segments, dt=0.01):
@@ -58,12 +58,17 @@ def test_weighted_terms():
     z = np.full_like(t, 0.3)
     roll = np.full_like(t, 0.1)
     fit = FitnessSpec(locomotion_time=LocomotionTerm(), target_speed=TargetSpeedTerm(weight=2.0, target=0.5),
-                      roll=RollTerm(weight=3.0))
+                      roll=RollTerm(weight=3.0), survival=SurvivalTerm(weight=0.5))
     terms = loop_terms(t, x, z, roll, np.zeros_like(t), fit, TaskSpec())
     assert terms["fall_time_s"] is None
     assert terms["locomotion_time"] == pytest.approx(9.5, abs=0.02)  # from settle (0.5 s) to 10 s
     assert terms["speed_mps"] == pytest.approx(0.3)
-    assert combine(terms, fit) == pytest.approx(terms["locomotion_time"] - 2.0 * 0.2 - 3.0 * 0.1)
+    assert combine(terms, fit) == pytest.approx(terms["locomotion_time"] + 0.5 * 10.0 - 2.0 * 0.2 - 3.0 * 0.1)
+    z[t > 4.0] = 0.05  # a fall at 4 s: survival 4 s, locomotion from 0.5 s to 4 s
+    terms = loop_terms(t, x, z, roll, np.zeros_like(t), fit, TaskSpec())
+    assert terms["fall_time_s"] == pytest.approx(4.01)
+    assert terms["locomotion_time"] == pytest.approx(3.51, abs=0.02)
+    assert combine(terms, fit) == pytest.approx(3.51 + 0.5 * 4.01 - 2.0 * 0.2 - 3.0 * 0.1, abs=0.02)
 
 
 @pytest.mark.slow
