@@ -1,5 +1,8 @@
 """Executors: one interface, ``map(fn, args) -> list`` (results in the order of ``args``;
-``on_done(i)`` is called as each task finishes, for progress bars).
+``on_done(i)`` is called as each task finishes, for progress bars).  ``on_error(args, exc)``, when
+given, turns a task that could not run — its worker process died (a crash inside MuJoCo, the OOM
+killer), a Dask worker was lost — into a result instead of an exception: the local pool is rebuilt
+and the unfinished tasks re-run one by one, so only the task that kills its worker fails.
 
 * :class:`SerialExecutor` — in this process (``--workers 1``; tests).
 * :class:`ProcessExecutor` — a local pool of ``workers`` processes (``spawn`` by default), kept
@@ -22,7 +25,8 @@ class Executor:
     workers: int = 1
     description: str = "executor"
 
-    def map(self, fn: Callable, args: Sequence[tuple], on_done: Callable[[int], None] | None = None) -> list:  # pragma: no cover
+    def map(self, fn: Callable, args: Sequence[tuple], on_done: Callable[[int], None] | None = None,
+            on_error: Callable[[tuple, BaseException], Any] | None = None) -> list:  # pragma: no cover
         raise NotImplementedError
 
     def close(self) -> None:
@@ -38,10 +42,10 @@ class Executor:
 class SerialExecutor(Executor):
     description = "in-process (1 worker)"
 
-    def map(self, fn, args, on_done=None):
+    def map(self, fn, args, on_done=None, on_error=None):
         out = []
         for i, a in enumerate(args):
-            out.append(fn(*a))
+            out.append(fn(*a))  # in-process: a crash here is a crash of the run
             if on_done is not None:
                 on_done(i)
         return out
@@ -49,22 +53,50 @@ class SerialExecutor(Executor):
 
 class ProcessExecutor(Executor):
     def __init__(self, workers: int | None = None, start_method: str = "spawn"):
+        self.workers = int(workers or os.cpu_count() or 1)
+        self.start_method = start_method
+        self._pool = self._new_pool()
+        self.description = f"local process pool ({self.workers} workers, {start_method})"
+
+    def _new_pool(self, n: int | None = None):
         import concurrent.futures as cf
         import multiprocessing as mp
 
-        self.workers = int(workers or os.cpu_count() or 1)
-        self._pool = cf.ProcessPoolExecutor(max_workers=self.workers, mp_context=mp.get_context(start_method))
-        self.description = f"local process pool ({self.workers} workers, {start_method})"
+        return cf.ProcessPoolExecutor(max_workers=n or self.workers, mp_context=mp.get_context(self.start_method))
 
-    def map(self, fn, args, on_done=None):
+    def map(self, fn, args, on_done=None, on_error=None):
         import concurrent.futures as cf
+        from concurrent.futures.process import BrokenProcessPool
 
         futs = [self._pool.submit(fn, *a) for a in args]
-        if on_done is not None:
-            index = {f: i for i, f in enumerate(futs)}
-            for f in cf.as_completed(futs):
-                on_done(index[f])
-        return [f.result() for f in futs]
+        index = {f: i for i, f in enumerate(futs)}
+        out: list = [None] * len(futs)
+        broken: list[int] = []
+        for f in cf.as_completed(futs):
+            i = index[f]
+            try:
+                out[i] = f.result()
+            except BrokenProcessPool:
+                broken.append(i)
+                continue
+            if on_done is not None:
+                on_done(i)
+        if broken:
+            if on_error is None:
+                raise BrokenProcessPool("a worker process died while running a task")
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            for i in sorted(broken):  # one at a time, in a fresh process: isolate the killer
+                solo = self._new_pool(1)
+                try:
+                    out[i] = solo.submit(fn, *args[i]).result()
+                except BrokenProcessPool as e:
+                    out[i] = on_error(args[i], e)
+                finally:
+                    solo.shutdown(wait=True, cancel_futures=True)
+                if on_done is not None:
+                    on_done(i)
+            self._pool = self._new_pool()
+        return out
 
     def close(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
@@ -84,15 +116,23 @@ class DaskExecutor(Executor):
         self.workers = max(1, sum(int(w.get("nthreads", 1)) for w in info.get("workers", {}).values()))
         self.description = f"dask scheduler {self.client.scheduler.address} ({self.workers} worker threads)"
 
-    def map(self, fn, args, on_done=None):
+    def map(self, fn, args, on_done=None, on_error=None):
         from distributed import as_completed
 
         futs = [self.client.submit(fn, *a, pure=False) for a in args]
-        if on_done is not None:
-            index = {f.key: i for i, f in enumerate(futs)}
-            for f in as_completed(futs):
-                on_done(index[f.key])
-        return self.client.gather(futs)
+        index = {f.key: i for i, f in enumerate(futs)}
+        out: list = [None] * len(futs)
+        for f in as_completed(futs, loop=self.client.loop):
+            i = index[f.key]
+            try:
+                out[i] = f.result()
+            except Exception as e:  # KilledWorker, a lost worker, an error outside fn's own handling
+                if on_error is None:
+                    raise
+                out[i] = on_error(args[i], e)
+            if on_done is not None:
+                on_done(i)
+        return out
 
     def close(self) -> None:
         if self._own:

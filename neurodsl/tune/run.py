@@ -112,7 +112,13 @@ def evaluate_population(executor: Executor, job: EvalJob, X: np.ndarray, known: 
         done[0] += len(parts[i])
         on_progress(done[0], len(need))
 
-    results = executor.map(evaluate_chunk, [(job, X[p]) for p in parts], on_done=tick if on_progress else None)
+    def lost(a, exc):  # the worker running this chunk died: its candidates fail, the run goes on
+        from .evaluate import Outcome
+
+        return [Outcome(math.nan, [], f"worker lost: {type(exc).__name__}: {exc}") for _ in range(len(a[1]))]
+
+    results = executor.map(evaluate_chunk, [(job, X[p]) for p in parts], on_done=tick if on_progress else None,
+                           on_error=lost)
     f = known.copy()
     outcomes: list = [None] * len(X)
     for p, res in zip(parts, results):

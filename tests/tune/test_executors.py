@@ -63,3 +63,19 @@ def test_local_process_pool_gives_the_serial_result(spec_and_serial, tmp_path):
     with ProcessExecutor(2) as ex:
         res = run_tuning(spec, tmp_path / "pool", executor=ex, progress=False, plot=False)
     _same(res, serial)
+
+
+def _maybe_die(i):
+    import os
+
+    if i == 3:
+        os._exit(1)  # like a segfault inside MuJoCo
+    return i * i
+
+
+@pytest.mark.slow
+def test_a_task_that_kills_its_worker_fails_alone():
+    with ProcessExecutor(2) as ex:
+        out = ex.map(_maybe_die, [(i,) for i in range(6)], on_error=lambda a, e: ("lost", a[0]))
+        assert out == [0, 1, 4, ("lost", 3), 16, 25]
+        assert ex.map(_maybe_die, [(5,)]) == [25]  # the pool works again

@@ -93,12 +93,12 @@ class _DyingExecutor(SerialExecutor):
     def __init__(self, at):
         self.calls, self.at = 0, at
 
-    def map(self, fn, args, on_done=None):
+    def map(self, fn, args, on_done=None, on_error=None):
         if self.calls == self.at:
             fn(*args[0])  # some work of the generation is done, then the process dies
             raise _Killed()
         self.calls += 1
-        return super().map(fn, args, on_done)
+        return super().map(fn, args, on_done, on_error)
 
 
 def test_kill_during_a_generation_loses_nothing_finished(full_run, tmp_path):
