@@ -23,7 +23,8 @@ Columns (:data:`COLUMNS`):
   PF neuron or onto a PF neuron's own interneuron, every drive gain onto a PF neuron and every
   parameter override of a PF neuron; PF → Mn weights not counted) and the number of distinct named
   variables those PF-part values use;
-* rhythm: period (RG-F burst onsets; for the limb the reference's ω sign events), stance and swing
+* rhythm (on flat ground only before a fall): period (RG-F burst onsets; for the limb the reference's
+  ω sign events), stance and swing
   durations (suspended cat: RG-E above RG-F; flat: foot load; limb: ω > 0), duty factor, the order
   of the PF bursts in the RG-F cycle with their mean onset phases and the fraction of cycles in that
   order (:func:`pf_sequence`);
@@ -197,7 +198,8 @@ def _order_text(seq: dict | None) -> str:
 
 
 # ----------------------------------------------------------------------------------- runs
-def _tune(spec_path: Path, budget: int, duration: float, out: Path, workers: int | None) -> dict:
+def _tune(spec_path: Path, budget: int, duration: float, out: Path, workers: int | None,
+          fixed: dict | None = None) -> dict:
     from .tune import load_tune_text, run_tuning
 
     P = int(min(300, max(4, math.ceil(math.sqrt(budget)))))
@@ -205,6 +207,7 @@ def _tune(spec_path: Path, budget: int, duration: float, out: Path, workers: int
     text = f"""neurodsl_tune: 1
 description: compare --tune-budget {budget}
 network: {spec_path.resolve()}
+variables: {json.dumps(fixed or {})}
 parameters: {{"*": spec}}
 initial: {{distribution: gaussian, spread: 10 %, relative_to: range, include_current: true}}
 optimizer: {{method: ga, population: {P}, generations: {G}, seed: 0, elites: 2, alpha: 0.5, locus_rate: 0.3, pair_rate: 1.0}}
@@ -264,6 +267,16 @@ def _run_one(spec_path: Path, task: str, duration: float, transient: float, vari
         from .analysis.loop import loop_summary
 
         s = loop_summary(r.t, r.outputs, r.names, r.sensor_names, r.sensors, r.meta, transient=transient)
+        # every metric after the transient and before a fall (from 0.5 s when the cat falls earlier)
+        fall = s.get("fall", {}).get("time_s")
+        t_end = fall if fall is not None else r.t[-1]
+        tr = transient if r.t[0] + transient < t_end else min(0.5, t_end - r.t[0])
+        e = int(np.searchsorted(r.t, t_end, side="right"))
+        if fall is not None:
+            from .analysis.loop import rg_rhythm
+
+            s["cpg"] = {leg: {"rhythm": rg_rhythm(r.t[:e], r.outputs[:e], r.names, leg, tr)} for leg in LEGS}
+            s["cpg_before_fall"] = True
         per = [s["cpg"][leg]["rhythm"].get("period_s") for leg in LEGS]
         cvs = [s["cpg"][leg]["rhythm"].get("period_cv") for leg in LEGS]
         per = [p for p in per if p]
@@ -271,14 +284,10 @@ def _run_one(spec_path: Path, task: str, duration: float, transient: float, vari
         legs = s.get("legs", {})
         stance = [v["stance_s"] for v in legs.values() if v.get("stance_s")]
         swing = [v["swing_s"] for v in legs.values() if v.get("swing_s")]
-        seqs = {leg: pf_sequence(r.t, r.outputs, r.names, f"{leg}.", transient) for leg in LEGS}
+        seqs = {leg: pf_sequence(r.t[:e], r.outputs[:e], r.names, f"{leg}.", tr) for leg in LEGS}
         seq = seqs.get("LH") or next((v for v in seqs.values() if v), None)
         fr = [v["fraction_in_order"] for v in seqs.values() if v and v["fraction_in_order"] is not None]
-        # joint ranges after the transient and before a fall (from 0.5 s when the cat falls earlier)
-        fall = s.get("fall", {}).get("time_s")
-        t_end = fall if fall is not None else r.t[-1]
-        t_start = r.t[0] + (transient if r.t[0] + transient < t_end else min(0.5, t_end - r.t[0]))
-        kk = (r.t >= t_start) & (r.t <= t_end)
+        kk = (r.t >= r.t[0] + tr) & (r.t <= t_end)
         jr: dict[str, list[float]] = {}
         for j in sorted({x.rsplit(".", 1)[0] for x in r.sensor_names if x.endswith(".angle")}):
             if kk.sum() > 1:
@@ -296,8 +305,12 @@ def _run_one(spec_path: Path, task: str, duration: float, transient: float, vari
 
 def compare(specs: Sequence[str | Path], task: str = "suspended", duration: float = 10.0, tune_budget: int = 0,
             out: str | Path | None = None, transient: float = 2.0, workers: int | None = 1,
-            figures: bool = True) -> ComparisonResult:
-    """Run every spec on its body in ``task`` and tabulate :data:`COLUMNS` (see the module doc)."""
+            figures: bool = True, variables: dict[str, float] | None = None) -> ComparisonResult:
+    """Run every spec on its body in ``task`` and tabulate :data:`COLUMNS` (see the module doc).
+
+    ``variables``: values set in every spec that has a variable of that name (e.g. the feedback
+    gains ``w_Ia``, ``w_load`` of both cat specs); fixed, not tuned, with ``tune_budget``.  A name
+    that no spec has is an error."""
     if task not in ("suspended", "flat"):
         raise SpecError(f"compare: unknown task '{task}' (choose suspended or flat)")
     if not specs:
@@ -307,33 +320,43 @@ def compare(specs: Sequence[str | Path], task: str = "suspended", duration: floa
     if out_dir is not None:
         out_dir.mkdir(parents=True, exist_ok=True)
     rows, details, runs = [], [], []
+    from .errors import did_you_mean
     from .spec.resolve import load_network
 
-    for sp in specs:
+    nets = [load_network(Path(sp)) for sp in specs]
+    given = dict(variables or {})
+    known = set().union(*(set(n.variables) for n in nets))
+    bad = [k for k in given if k not in known]
+    if bad:
+        raise SpecError(f"compare: no spec has a variable '{bad[0]}'" + did_you_mean(bad[0], sorted(known)))
+    for sp, net in zip(specs, nets):
         path = Path(sp)
-        net = load_network(path)
-        variables, tuned = None, "no"
+        fixed = {k: float(v) for k, v in given.items() if k in net.variables}
+        variables, tuned = (dict(fixed) or None), "no"
         if tune_budget:
             if uses_limb(net):
                 tuned = "no (the limb is not a tuning task)"
             else:
                 tdir = (out_dir or Path(".")) / "tune" / path.stem
-                info = _tune(path, int(tune_budget), duration, tdir, workers)
-                variables = info["variables"]
+                info = _tune(path, int(tune_budget), duration, tdir, workers, fixed)
+                variables = {**fixed, **info["variables"]}
                 tuned = f"GA {info['evaluations']} evals ({info['population']}×{info['generations']}), {info['parameters']} params, best t = {info['fitness']:.2f} s"
         t0 = time.perf_counter()
         row, (r, detail) = _run_one(path, task, duration, transient, variables,
                                     out_dir / "runs" / path.stem if out_dir is not None else None)
         row["tuned"] = tuned
         detail["wall_s"] = time.perf_counter() - t0
-        if variables:
-            detail["tuned_variables"] = variables
+        if fixed:
+            detail["set_variables"] = fixed
+        if tune_budget and variables:
+            detail["tuned_variables"] = {k: v for k, v in variables.items() if k not in fixed}
         rows.append(row)
         details.append(detail)
         runs.append(r)
     res = ComparisonResult(rows, details, out_dir)
     if out_dir is not None:
-        res.files += write_tables(rows, details, out_dir, task=task, duration=duration, tune_budget=tune_budget)
+        res.files += write_tables(rows, details, out_dir, task=task, duration=duration, tune_budget=tune_budget,
+                                  variables=given)
         if figures:
             res.files += plot_comparison(rows, runs, out_dir, transient=transient)
     return res
@@ -357,7 +380,9 @@ def _fmt(v, col: str = "") -> str:
 def write_tables(rows: list[dict], details: list[dict], out: Path, **meta) -> list[Path]:
     md = out / "compare.md"
     lines = [f"# Topology comparison ({meta.get('task')}, {meta.get('duration')} s"
-             + (f", GA budget {meta['tune_budget']}" if meta.get("tune_budget") else "") + ")", "",
+             + (f", GA budget {meta['tune_budget']}" if meta.get("tune_budget") else "")
+             + (", " + ", ".join(f"{k} = {v:g}" for k, v in meta["variables"].items()) if meta.get("variables") else "")
+             + ")", "",
              "| metric | " + " | ".join(r["spec"] for r in rows) + " |",
              "|---|" + "---|" * len(rows)]
     for c in COLUMNS[1:]:

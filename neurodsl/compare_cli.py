@@ -2,7 +2,8 @@
 
     neurodsl compare networks/habu2019_cat.yaml networks/markin2016_cat.yaml --task suspended \
         --duration 10 --out runs/compare
-    neurodsl compare networks/markin2010_limb.yaml networks/habu2019_cat.yaml --task flat --tune-budget 40 --out runs/c2
+    neurodsl compare networks/markin2016_cat.yaml networks/habu2019_cat.yaml --task flat --tune-budget 400 \
+        --set w_Ia=0.3 --set w_load=1.0 --out runs/c2
 
 Writes DIR/compare.md, compare.csv, compare.json and compare_*.png (see ``neurodsl.compare``).
 """
@@ -28,11 +29,22 @@ def register(app: typer.Typer) -> None:
         transient: float = typer.Option(2.0, "--transient", help="seconds ignored by the metrics"),
         workers: int = typer.Option(1, "--workers", "-j", help="worker processes for the tuning"),
         figures: bool = typer.Option(True, help="write the figures"),
+        set_: List[str] = typer.Option([], "--set", help="NAME=VALUE for every spec that has the variable (repeatable)"),
     ) -> None:
         """Compare CPG topologies on the same body, task and metrics (table + figures)."""
         from .compare import compare
+        from .errors import SpecError
 
+        values = {}
+        for item in set_:
+            name, eq, val = item.partition("=")
+            try:
+                values[name.strip()] = float(val)
+            except ValueError:
+                raise SpecError(f"--set {item}: expected NAME=NUMBER") from None
+            if not eq:
+                raise SpecError(f"--set {item}: expected NAME=NUMBER")
         res = compare(specs, task=task, duration=duration, tune_budget=tune_budget, out=out, transient=transient,
-                      workers=workers, figures=figures)
+                      workers=workers, figures=figures, variables=values)
         typer.echo((out / "compare.md").read_text())
         typer.echo("wrote " + ", ".join(str(p) for p in res.files))

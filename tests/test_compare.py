@@ -70,3 +70,16 @@ def test_tune_budget_tunes_each_cat_topology_with_the_same_budget(tmp_path):
     assert rows["markin2010_limb"]["tuned"].startswith("no")
     assert (tmp_path / "tune" / "habu2019_cat" / "best.yaml").exists()
     assert res.details[1]["tuned_variables"]
+
+
+def test_set_variables_reach_the_specs_that_have_them(tmp_path):
+    from neurodsl.compare import compare
+    from neurodsl.errors import SpecError
+
+    with pytest.raises(SpecError, match="no spec has a variable 'w_lod'.*w_load"):
+        compare([LIMB, HABU], variables={"w_lod": 1.0}, duration=1.0)
+    # d exists in both specs: another drive changes the limb's rhythm (w_load only exists in the cat spec)
+    res = compare([LIMB], duration=4.5, variables={"d": 1.6}, figures=False)
+    base = compare([LIMB], duration=4.5, figures=False)
+    assert res.details[0]["set_variables"] == {"d": 1.6}
+    assert res.rows[0]["period_s"] != pytest.approx(base.rows[0]["period_s"], rel=1e-3)
