@@ -355,6 +355,14 @@ def models(as_json: bool = typer.Option(False, "--json")) -> None:
 
 def _register_plugins() -> None:
     """Sub-commands that live beside their layer (the body's commands live in neurodsl.body.cli)."""
+    if not getattr(app, "_tune_registered", False):
+        try:
+            from .tune import cli as tune_cli
+        except ImportError:  # tuning layer not present
+            tune_cli = None
+        if tune_cli is not None:
+            tune_cli.register(app)
+            app._tune_registered = True
     try:
         from .body import cli as body_cli
     except ImportError:  # body layer not present
