@@ -359,6 +359,8 @@ def compare(specs: Sequence[str | Path], task: str = "suspended", duration: floa
                                   variables=given)
         if figures:
             res.files += plot_comparison(rows, runs, out_dir, transient=transient)
+            if tune_budget and (out_dir / "tune").is_dir():
+                res.files += [plot_tuning_histories(out_dir / "tune", out_dir / "compare_tuning.png")]
     return res
 
 
@@ -428,13 +430,15 @@ def plot_comparison(rows: list[dict], runs: list, out: Path, transient: float = 
     for ax, row, r in zip(axes[:, 0], rows, runs):
         prefix = "LH." if any(x.startswith("LH.") for x in r.names) else ""
         per = row["period_s"] or 1.0
-        k = (r.t >= r.t[-1] - 2 * per)
+        t_end = row["time_to_fall_s"] if row.get("time_to_fall_s") is not None else r.t[-1]
+        k = (r.t >= t_end - 2 * per) & (r.t <= t_end)  # the last two cycles (before a fall)
         shown = [x for x in r.names if x.startswith(prefix) and "." not in x[len(prefix):]
                  and (x[len(prefix):].startswith(("RG-", "PF")) and not x.endswith(("-ein", "-lin")))]
         for i, x in enumerate(shown):
             y = r.outputs[k, r.names.index(x)]
             ax.plot(r.t[k] - r.t[k][0], y + 0.0 * i, lw=1.2, label=x[len(prefix):])
-        ax.set_title(f"{row['spec']} ({row['body']}): {prefix.rstrip('.') or 'limb'} RG and PF outputs", fontsize=9)
+        ax.set_title(f"{row['spec']} ({row['body']}): {prefix.rstrip('.') or 'limb'} RG and PF outputs"
+                     + (f", before the fall at {t_end:.2f} s" if row.get("time_to_fall_s") is not None else ""), fontsize=9)
         ax.set_xlabel("t (s)")
         ax.legend(fontsize=6, ncol=5, loc="upper right")
     fig.tight_layout()
@@ -513,6 +517,31 @@ def plot_limb_run(r, path: Path, cycles: int = 2, period: float = 1.0) -> Path:
         a.set_ylim(lo, hi)
     axes[-1].set_xlabel("t (s); grey: stance (ω > 0)")
     fig.suptitle("Markin 2010 CPG on the single-joint limb (Ia, II, Ib feedback)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def plot_tuning_histories(tune_dir: Path, path: Path) -> Path:
+    """Best and mean fitness per generation of every topology's GA run (``tune/<spec>/history.csv``)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    for i, d in enumerate(sorted(p for p in tune_dir.iterdir() if (p / "history.csv").exists())):
+        with (d / "history.csv").open() as f:
+            rows = list(csv.DictReader(f))
+        g = [int(r["generation"]) for r in rows]
+        c = f"C{i}"
+        ax.plot(g, [float(r["best_so_far"]) for r in rows], color=c, lw=1.5, label=f"{d.name} best")
+        ax.plot(g, [float(r["mean"]) if r["mean"] not in ("", "nan") else np.nan for r in rows], color=c, lw=0.8,
+                ls="--", label=f"{d.name} mean")
+    ax.set_xlabel("generation")
+    ax.set_ylabel("fitness (locomotion time, s)")
+    ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
