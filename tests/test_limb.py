@@ -105,3 +105,22 @@ def test_closed_loop_reproduces_the_reference_rhythm():
         if b.size:
             assert me[(a + b[0]) // 2] > 0.1
             assert mf[b[0]] > 0.1
+
+
+def test_feedback_makes_the_stance_longer_than_the_swing():
+    """Open loop the Markin 2010 CPG is symmetric (RG-E and RG-F dominate half of the cycle each);
+    closed through the limb's afferents (Ib load and Ia of the extensor prolong extension) the
+    extensor phase takes ≈ 70 % of the cycle, as in the reference."""
+    import neurodsl as nd
+
+    open_loop = nd.simulate(nd.compile_network(nd.load_network(SPEC.parent / "markin2010_single_joint.yaml")),
+                            duration="8 s")
+    t = np.asarray(open_loop.t)
+    k = t >= 2000.0
+    e_share = np.mean(np.asarray(open_loop.output("RG-E"))[k] > np.asarray(open_loop.output("RG-F"))[k])
+    assert e_share == pytest.approx(0.5, abs=0.1)
+    r = ClosedLoop(SPEC, body=MarkinLimb()).run(8.0)
+    k = r.t >= 2.0
+    e_share_closed = np.mean(r.output("RG-E")[k] > r.output("RG-F")[k])
+    assert e_share_closed > 0.65
+    assert limb_phases(r.t, r.sensor("joint.velocity"))["duty"] > 0.65
