@@ -4,7 +4,7 @@
 # muscle length, velocity, force, activation) in the Prochazka/Markin form of equations.md §5.1,
 # with the values of model_Markin.m, and the motoneurons drive the limb's two muscles.
 #
-#   neurodsl compare networks/markin2010_limb.yaml --task limb --duration 10 --out runs/limb
+#   neurodsl compare networks/markin2010_limb.yaml --duration 10 --out runs/limb   (runs on the limb)
 #   ClosedLoop("networks/markin2010_limb.yaml", body=MarkinLimb()).run(10.0)   (neurodsl.coupling, neurodsl.limb)
 
 neurodsl: 1
