@@ -247,3 +247,76 @@ def test_cli_validate_strict_fails_on_warnings(validate_cli, tmp_path):
                     "drives:\n  d: {signal: 1.0, targets: {A: 0.1}}\n")
     r = _cli("validate", "--strict", "w.yaml", cwd=tmp_path)
     assert r.returncode != 0 and "Traceback" not in r.stdout + r.stderr
+
+
+# ------------------------------------------------------------------------------------------------
+# robustness: mutated valid specs either load or fail with located diagnostics, never a traceback
+
+_WEIRD = [None, True, 0, -1, 1e308, "", " ", "x", "__import__('os')", "1 mV", "1 foo", [], [1, "a"], {},
+          {"a": 1}, "${x}", "-> ->", "a -| b", "1e999", "dV/dt = ", "nan", "inf", 10 ** 30, "exp(", "RG-F"]
+
+
+def _paths(d, pre=()):
+    if pre:
+        yield pre
+    if isinstance(d, dict):
+        for k, v in d.items():
+            yield from _paths(v, pre + (k,))
+    elif isinstance(d, list):
+        for i, v in enumerate(d):
+            yield from _paths(v, pre + (i,))
+
+
+def _mutate(data, rng):
+    import copy
+
+    d = copy.deepcopy(data)
+    for _ in range(rng.randint(1, 3)):
+        ps = list(_paths(d))
+        if not ps:
+            break
+        p = rng.choice(ps)
+        parent = d
+        for k in p[:-1]:
+            parent = parent[k]
+        cur = parent[p[-1]]
+        r = rng.random()
+        if isinstance(cur, (int, float)) and not isinstance(cur, bool) and r < 0.3:
+            parent[p[-1]] = rng.choice([0, -cur, cur * 1e3, 1e-9, -1e6])
+        elif r < 0.7:
+            parent[p[-1]] = copy.deepcopy(rng.choice(_WEIRD))
+        elif r < 0.85 or not isinstance(parent, dict):
+            del parent[p[-1]]
+        else:
+            parent[str(p[-1]) + "x"] = parent.pop(p[-1])
+    return d
+
+
+def test_mutated_specs_never_crash(tmp_path):
+    import io
+    import random
+
+    from ruamel.yaml import YAML
+
+    root = Path(__file__).parents[1]
+    bases = [root / "networks" / "markin2010_single_joint.yaml", root / "examples" / "half_centre.yaml",
+             root / "examples" / "my_models.yaml"]
+    (tmp_path / "my_models.yaml").write_text((root / "examples" / "my_models.yaml").read_text())
+    rng = random.Random(1234)
+    outcomes = {"ok": 0, "error": 0}
+    for i in range(120):
+        data = YAML(typ="safe").load(rng.choice(bases).read_text())
+        buf = io.StringIO()
+        YAML().dump(_mutate(data, rng), buf)
+        p = tmp_path / f"case_{i}.yaml"
+        p.write_text(buf.getvalue())
+        try:
+            build_graph(load_network(p), warn=False)
+            outcomes["ok"] += 1
+        except SpecError as e:
+            outcomes["error"] += 1
+            assert e.errors, p.read_text()
+            for d in e.errors:
+                assert d.line >= 1, (d.format(), p.read_text())
+        # any other exception propagates: a traceback is a bug
+    assert outcomes["ok"] > 5 and outcomes["error"] > 50
