@@ -131,52 +131,66 @@ class CompiledNetwork:
         self._pack()
 
     def _pack(self) -> None:
+        """Pack the arrays into the few buffers the kernels take (fewer arguments per call: a numba
+        call costs ~0.2 µs per array argument, which dominated the closed loop's per-step cost)."""
         A = self.arrays
-        self.net_tuple = (
-            A["P"], A["W"], A["syn_src"], A["syn_tgt"], A["syn_ch"], A["tab_t"], A["tab_v"], A["tab_n"],
-            A["tab_hold"], A["drv_tab"], A["dg_drv"], A["dg_tgt"], A["dg_ch"], A["DG"], A["u_tab"],
-            A["u_ext"], A["FP"], A["fbt_path"], A["fbt_tgt"], A["fbt_ch"], A["FW"], A["layout"],
-        )
+        B = self.batch
+        floats = [A["P"], A["W"], A["DG"], A["FP"], A["FW"]]
+        foffs = np.cumsum([0] + [f.shape[1] for f in floats])
+        FB = np.zeros((B, max(1, int(foffs[-1]))))
+        for f, a in zip(floats, foffs[:-1]):
+            FB[:, a:a + f.shape[1]] = f
+        ints = [A[k] for k in ("syn_src", "syn_tgt", "syn_ch", "tab_n", "tab_hold", "drv_tab", "dg_drv", "dg_tgt",
+                               "dg_ch", "u_tab", "u_ext", "fbt_path", "fbt_tgt", "fbt_ch")]
+        ioffs = np.cumsum([0] + [len(x) for x in ints])
+        IB = np.zeros(max(1, int(ioffs[-1])), dtype=np.int64)
+        for x, a in zip(ints, ioffs[:-1]):
+            IB[a:a + len(x)] = x
+        N, S = self.n_neurons, self.n_state
+        K = max(1, len(self.channels))
+        nu = len(A["u_tab"])
+        nf = max(1, len(self.pathway_names))
+        nd = max(1, len(A["drv_tab"]))
+        sizes = [N, K, S, nu, nf, nd]
+        meta = np.array(list(foffs) + list(ioffs) + sizes + list(A["layout"]), dtype=np.int64)
+        assert len(foffs) + len(ioffs) == 21  # the kernels read sizes at meta[21:27], the layout from 27
+        self.work_size = N + K * N + 7 * S + nu + nf + nd
+        self.net_args = (FB, IB, meta, np.ascontiguousarray(A["tab_t"]), np.ascontiguousarray(A["tab_v"]))
 
     def initial_state(self) -> np.ndarray:
         """Initial state, shape (batch, n_state) (a fresh copy)."""
         return self.arrays["y0"].copy()
 
-    def make_work(self) -> tuple:
-        S, N = self.n_state, self.n_neurons
-        K = max(1, len(self.channels))
-        nu = len(self.arrays["u_tab"])
-        nf = len(self.pathway_names)
-        nd = len(self.arrays["drv_tab"])
-        z = np.zeros
-        return (z(N), z((K, N)), z(S), z(S), z(nu), z(max(nf, 1)), z(max(nd, 1)),
-                z(S), z(S), z(S), z(S), z(S))
+    def make_work(self) -> np.ndarray:
+        """Scratch buffer for the kernels (one per thread of use)."""
+        return np.zeros(self.work_size)
 
     def zero_external(self) -> np.ndarray:
         return np.zeros((self.batch, max(1, len(self.sensors))))
 
     # ---------------------------------------------------------------------------- evaluation
     def rhs(self, t: float, y: np.ndarray, member: int = 0, ext: np.ndarray | None = None,
-            work: tuple | None = None) -> np.ndarray:
+            work: np.ndarray | None = None) -> np.ndarray:
         """dy/dt of one batch member (for ``scipy.integrate.solve_ivp``)."""
-        work = work or self.make_work()
+        work = self.make_work() if work is None else work
         ext = self.zero_external() if ext is None else ext
         dydt = np.empty(self.n_state)
-        self.kernels.rhs_member(float(t), np.ascontiguousarray(y, dtype=float), member, self.net_tuple,
+        self.kernels.rhs_member(float(t), np.ascontiguousarray(y, dtype=float), member, *self.net_args,
                                 ext, work, dydt)
         return dydt
 
     def outputs(self, y: np.ndarray, member: int = 0, t: float = 0.0) -> np.ndarray:
         """Output f of every neuron (internal order) for one state vector."""
         out = np.empty(self.n_neurons)
-        self.kernels.outputs_member(float(t), np.ascontiguousarray(y, dtype=float), member, self.net_tuple, out)
+        FB, IB, meta = self.net_args[:3]
+        self.kernels.outputs_member(float(t), np.ascontiguousarray(y, dtype=float), member, FB, IB, meta, out)
         return out
 
     def advance(self, Y: np.ndarray, t: float, h: float, substeps: int, method: str | int,
-                ext: np.ndarray, work: tuple, status: np.ndarray) -> None:
+                ext: np.ndarray, work: np.ndarray, status: np.ndarray) -> None:
         """Advance every member by ``substeps`` steps of ``h`` ms in place; raise on non-finite state."""
         m = METHODS[method] if isinstance(method, str) else method
-        if self.kernels.advance(Y, float(t), float(h), int(substeps), m, self.net_tuple, ext, work, status):
+        if self.kernels.advance(Y, float(t), float(h), int(substeps), m, *self.net_args, ext, work, status):
             b = int(np.argmax(status >= 0))
             i = int(status[b])
             raise NumericError(f"state '{self.state_names[i]}' became non-finite near t = {t + h * substeps:.3f} ms"

@@ -172,10 +172,11 @@ class ClosedLoop:
         self.max_delay = int(self.delay.max()) if len(self.delay) else 0
         self._buf = np.zeros((self.max_delay + 1, max(1, len(names))))
         self._sens = np.empty(self.cat.n_sensors)
+        self._cidx = np.concatenate([np.asarray(self.sensor_idx, dtype=np.int64), self.mn_index]).astype(np.int64)
         self.ext = self.cn.zero_external()
         self.work = self.cn.make_work()
         self.status = np.full(1, -1, dtype=np.int64)
-        self.out = np.empty(self.cn.n_neurons)
+        self.out = self.work[: self.cn.n_neurons]  # a view: the kernels leave the outputs at the start of the work buffer
         self.u = np.zeros(len(muscles))
         self.reset()
 
@@ -254,14 +255,15 @@ class ClosedLoop:
         if self.max_delay > 0:
             return self._step_delayed(n)
         couple = cn.kernels.couple_step
-        tup, ext, work, status = cn.net_tuple, self.ext, self.work, self.status
-        sens, idx, scale, mn, out = self._sens, self.sensor_idx, self.scale, self.mn_index, self.out
+        FB, IB, meta, tab_t, tab_v = cn.net_args
+        ext, work, status = self.ext, self.work, self.status
+        sens, cidx, scale = self._sens, self._cidx, self.scale
         u = cat.muscles.u  # the muscle model's excitation buffer, filled in place
         read, cstep = cat.read_sensors, cat.step
         Y, h, nsub, m = self.Y, self.h, self.substeps, self.method
         for _ in range(n):
             read(sens)
-            if couple(Y, self.t_ms, h, nsub, m, tup, ext, work, status, sens, idx, scale, mn, u, out):
+            if couple(Y, self.t_ms, h, nsub, m, FB, IB, meta, tab_t, tab_v, ext, work, status, sens, cidx, scale, u):
                 self._raise_nonfinite()
             self.t_ms += self.dt_ms
             cstep()
@@ -275,7 +277,7 @@ class ClosedLoop:
     def _step_delayed(self, n: int) -> None:
         """The same step with per-sensor delays (ring buffer of whole physics steps)."""
         cat, cn, ext, idx, scale = self.cat, self.cn, self.ext, self.sensor_idx, self.scale
-        adv, outs, tup = cn.kernels.advance, cn.kernels.outputs_member, cn.net_tuple
+        adv, outs, args = cn.kernels.advance, cn.kernels.outputs_member, cn.net_args
         mn = self.mn_index
         driven = mn >= 0
         L = self.max_delay + 1
@@ -284,10 +286,10 @@ class ClosedLoop:
             cat.read_sensors(self._sens)
             self._buf[self._k % L] = self._sens[idx] * scale
             ext[0, : len(idx)] = self._buf[(self._k - self.delay) % L, cols]
-            if adv(self.Y, self.t_ms, self.h, self.substeps, self.method, tup, ext, self.work, self.status):
+            if adv(self.Y, self.t_ms, self.h, self.substeps, self.method, *args, ext, self.work, self.status):
                 self._raise_nonfinite()
             self.t_ms += self.dt_ms
-            outs(self.t_ms, self.Y[0], 0, tup, self.out)
+            outs(self.t_ms, self.Y[0], 0, args[0], args[1], args[2], self.out)
             self.u[driven] = self.out[mn[driven]]
             cat.set_excitation(self.u)
             cat.step()
@@ -304,7 +306,8 @@ class ClosedLoop:
         sens = np.zeros((nrec, self.cat.n_sensors), dtype=np.float32)
         ts = np.zeros(nrec)
         self.cat.read_sensors(self._sens)
-        self.cn.kernels.outputs_member(self.t_ms, self.Y[0], 0, self.cn.net_tuple, self.out)
+        FB, IB, meta = self.cn.net_args[:3]
+        self.cn.kernels.outputs_member(self.t_ms, self.Y[0], 0, FB, IB, meta, self.out)
         outs[0], sens[0], ts[0] = self.out[pop_idx], self._sens, self.t_ms / 1000.0
         r = 1
         wall0 = _time.perf_counter()

@@ -234,7 +234,7 @@ def _run_fixed(cn: CompiledNetwork, Y, t0, dt, nsteps, substeps, method, rec: Re
     status = np.full(B, -1, dtype=np.int64)
     fail = np.full(B, -1, dtype=np.int64)
     cn.kernels.run(Y, float(t0), float(h), int(substeps), int(method), int(nsteps), int(rec.every_steps),
-                   rec.state_idx, rec.out_idx, buf_s, buf_o, cn.net_tuple, cn.zero_external(), cn.make_work(),
+                   rec.state_idx, rec.out_idx, buf_s, buf_o, *cn.net_args, cn.zero_external(), cn.make_work(),
                    status, fail)
     for b in range(B):
         if status[b] >= 0:
@@ -258,7 +258,7 @@ def _run_solve_ivp(cn: CompiledNetwork, Y, t0, dt, nsteps, rec: Recorder, method
     dydt = np.empty(cn.n_state)
     for b in range(B):
         def f(t, y, b=b):
-            cn.kernels.rhs_member(float(t), y, b, cn.net_tuple, ext, work, dydt)
+            cn.kernels.rhs_member(float(t), y, b, *cn.net_args, ext, work, dydt)
             return dydt.copy()
 
         sol = solve_ivp(f, (t_eval[0], t_eval[-1]), Y[b], method=method, t_eval=t_eval, rtol=rtol, atol=atol,

@@ -59,11 +59,11 @@ def test_network_step_cost():
         n = 20000
         k = nd.compile.METHODS[m]
         adv = cn.kernels.advance
-        tup = cn.net_tuple
+        args = cn.net_args
 
         def loop():
             for i in range(n):
-                adv(Y, i * 1.0, 1.0, 1, k, tup, ext, work, st)
+                adv(Y, i * 1.0, 1.0, 1, k, *args, ext, work, st)
 
         rows[f"{m}_python_call_step_us"] = _best(loop, 3) / n * 1e6
     rows["mj_step_cheetah_us"] = _mj_baseline() * 1e6
