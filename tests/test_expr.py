@@ -541,3 +541,10 @@ def test_to_text_round_trips_non_finite_constants():
     back = parse_expr(t)
     assert math.isnan(float(evaluate(back, {"x": 1.0})))
     assert to_text(back) == t
+
+
+@pytest.mark.xfail(strict=True, reason="expr._translate does float(v) on an int constant: a literal with more "
+                   "than 308 digits raises OverflowError instead of ExprError")
+def test_huge_integer_literal_is_an_expr_error():
+    with pytest.raises(ExprError):
+        parse_expr("1" + "0" * 400)
