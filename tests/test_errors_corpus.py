@@ -320,3 +320,18 @@ def test_mutated_specs_never_crash(tmp_path):
                 assert d.line >= 1, (d.format(), p.read_text())
         # any other exception propagates: a traceback is a bug
     assert outcomes["ok"] > 5 and outcomes["error"] > 50
+
+
+def test_cli_validate_whole_corpus_without_traceback(validate_cli):
+    """Every fixture through the CLI in one call: exit 2, every expected line printed, no traceback."""
+    names = [p.name for p in FIXTURES if not parse_fixture(p)[1]]  # known core bugs (xfail) excluded
+    r = _cli("validate", *names, cwd=BAD)
+    out = r.stdout + r.stderr
+    assert r.returncode == 2
+    assert "Traceback" not in out
+    lines = out.splitlines()
+    for name in names:
+        for e in parse_fixture(BAD / name)[0]:
+            rel = Path(e.file).relative_to(BAD.resolve()).as_posix()
+            head = f"{rel}:{e.line}:{e.col}: " + ("" if e.path == "-" else f"{e.path}: ")
+            assert any(ln.startswith(head) and e.msg in ln for ln in lines), f"{head}{e.msg}"
