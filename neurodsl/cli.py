@@ -198,6 +198,12 @@ def run(spec: Path,
 @app.command()
 def plot(run_dir: Path, window: float = typer.Option(None, help="plot only the last WINDOW seconds")) -> None:
     """Draw the figures of a run directory (activity traces; more for closed-loop and tuning runs)."""
+    from .tune.plot import is_tuning_dir, plot_tuning
+
+    if is_tuning_dir(run_dir):
+        for p in plot_tuning(run_dir):
+            typer.echo(f"wrote {p}")
+        return
     if _is_loop_dir(run_dir):
         from .plotting_gait import plot_loop
 

@@ -27,7 +27,7 @@ class Executor:
 
     def map(self, fn: Callable, args: Sequence[tuple], on_done: Callable[[int], None] | None = None,
             on_error: Callable[[tuple, BaseException], Any] | None = None) -> list:  # pragma: no cover
-        raise NotImplementedError
+        raise NotImplementedError(f"{type(self).__name__} must implement this")  # abstract interface
 
     def close(self) -> None:
         pass

@@ -100,14 +100,14 @@ class Optimizer:
     best_f: float
 
     def ask(self) -> np.ndarray:  # pragma: no cover - interface
-        raise NotImplementedError
+        raise NotImplementedError(f"{type(self).__name__} must implement this")  # abstract interface
 
     def known(self) -> np.ndarray:
         """Fitness already known for the rows of :meth:`ask` (NaN where it must be evaluated)."""
         return np.full(len(self.ask()), np.nan)
 
     def tell(self, X: np.ndarray, f: np.ndarray) -> None:  # pragma: no cover - interface
-        raise NotImplementedError
+        raise NotImplementedError(f"{type(self).__name__} must implement this")  # abstract interface
 
     def _track_best(self, X, f) -> None:
         f = np.asarray(f, float)

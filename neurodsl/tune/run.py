@@ -142,12 +142,35 @@ def _versions() -> dict:
     return out
 
 
+class _CheckpointUnpickler(pickle.Unpickler):
+    """Unpickles only what a checkpoint holds: numpy arrays and RNG state, the cma package's
+    optimiser objects, our optimiser classes and plain containers.  Any other global (os.system,
+    builtins.eval, ...) in a tampered file is refused, so reading a checkpoint runs no foreign code
+    ("restricting globals", Python's pickle documentation)."""
+
+    _MODULES = ("numpy", "cma", "neurodsl.tune", "collections")
+    _BUILTINS = {"set", "frozenset", "slice", "range", "complex", "bytearray", "list", "dict", "tuple",
+                 "int", "float", "bool", "str", "bytes", "object", "NoneType"}
+
+    def find_class(self, module: str, name: str):
+        if module == "builtins" and name in self._BUILTINS:
+            return super().find_class(module, name)
+        if module == "copyreg" and name in ("_reconstructor", "__newobj__"):
+            return super().find_class(module, name)
+        if any(module == m or module.startswith(m + ".") for m in self._MODULES) and not name.startswith("_exec"):
+            return super().find_class(module, name)
+        raise pickle.UnpicklingError(f"checkpoint refers to {module}.{name}, which a checkpoint never holds")
+
+
 def load_checkpoint(out_dir: str | Path) -> dict:
     p = Path(out_dir) / CHECKPOINT
     if not p.exists():
         raise SpecError(f"{out_dir}: no {CHECKPOINT} here (not a tuning directory, or no generation finished yet)")
     with open(p, "rb") as fh:
-        ck = pickle.load(fh)
+        try:
+            ck = _CheckpointUnpickler(fh).load()
+        except (pickle.UnpicklingError, EOFError, AttributeError, ImportError) as e:
+            raise SpecError(f"{p}: not a readable neurodsl checkpoint ({e})") from None
     if ck.get("format") != FORMAT:
         raise SpecError(f"{p}: checkpoint format {ck.get('format')} is not supported (expected {FORMAT})")
     return ck
