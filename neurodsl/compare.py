@@ -99,7 +99,7 @@ def uses_limb(net) -> bool:
 def structure(net) -> dict:
     """Counts of a resolved network per leg (first circuit instance, or the whole network)."""
     from .expr import free_symbols
-    from .graph import build_graph, counts
+    from .graph import build_graph, counts, pf_interneurons
 
     c = counts(net)
     legs = [k for k in c if k not in ("total", "(between instances)", "(top level)")]
@@ -108,12 +108,7 @@ def structure(net) -> dict:
     # the named variables the PF-part values use (shared across legs counted once)
     G = build_graph(net, warn=False)
     role = {n: d["role"] for n, d in G.nodes(data=True) if d["kind"] == "population"}
-    pf_inter = set()
-    for n, d in G.nodes(data=True):
-        if d.get("kind") == "population" and d.get("interneuron"):
-            srcs = {u for u, _, e in G.in_edges(n, data=True) if e["kind"] == "synapse" and e["type"] != "inhibitory"}
-            if srcs and all(role.get(u) == "PF" for u in srcs):
-                pf_inter.add(n)
+    pf_inter = pf_interneurons(G)
     names = set(net.variables)
     used: set[str] = set()
 

@@ -50,17 +50,11 @@ class LoopResult:
         return self.outputs[:, self.names.index(pop)]
 
     def save(self, out_dir: str | Path) -> Path:
-        from .simulate import _write_json
+        from .simulate import save_run
 
-        d = Path(out_dir)
-        d.mkdir(parents=True, exist_ok=True)
-        tmp = d / "traces.tmp.npz"
-        np.savez_compressed(tmp, t=self.t * 1000.0, outputs=self.outputs, names=np.array(self.names),
-                            states=np.zeros((len(self.t), 0)), state_labels=np.array([], dtype=str),
-                            sensors=self.sensors, sensor_names=np.array(self.sensor_names))
-        tmp.replace(d / "traces.npz")
-        _write_json(d / "run.json", self.meta)
-        return d
+        return save_run(out_dir, self.meta, t=self.t * 1000.0, outputs=self.outputs, names=np.array(self.names),
+                        states=np.zeros((len(self.t), 0)), state_labels=np.array([], dtype=str),
+                        sensors=self.sensors, sensor_names=np.array(self.sensor_names))
 
     @classmethod
     def load(cls, out_dir: str | Path) -> "LoopResult":

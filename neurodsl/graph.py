@@ -18,7 +18,7 @@ from .errors import Collector, did_you_mean
 from .expr import evaluate
 from .spec.resolve import ResolvedNetwork
 
-__all__ = ["build_graph", "infer_role", "ROLE_ORDER", "counts"]
+__all__ = ["build_graph", "infer_role", "ROLE_ORDER", "counts", "pf_interneurons"]
 
 ROLE_ORDER = ["drive", "feedback", "RG", "In", "PF", "Mn", "muscle"]
 
@@ -115,6 +115,18 @@ def _sub(where, *parts):
     return Where(where.file, where.path + tuple(parts))
 
 
+def pf_interneurons(G: nx.MultiDiGraph) -> set[str]:
+    """The PF neurons' own interneurons: interneurons whose every non-inhibitory input is a PF neuron."""
+    role = {n: d["role"] for n, d in G.nodes(data=True) if d["kind"] == "population"}
+    out = set()
+    for n, d in G.nodes(data=True):
+        if d.get("kind") == "population" and d.get("interneuron"):
+            srcs = {u for u, _, e in G.in_edges(n, data=True) if e["kind"] == "synapse" and e["type"] != "inhibitory"}
+            if srcs and all(role.get(u) == "PF" for u in srcs):
+                out.add(n)
+    return out
+
+
 def counts(net: ResolvedNetwork) -> dict:
     """Per circuit instance (and ``total``): neurons, interneurons, synapses, free parameters."""
     G = build_graph(net, warn=False)
@@ -144,12 +156,7 @@ def counts(net: ResolvedNetwork) -> dict:
     # PF -> In, In -| PF), every drive gain onto a PF neuron, and every parameter override of a PF
     # neuron.  PF -> Mn weights belong to the motor synergies, not to the PF part.
     role = {n: d["role"] for n, d in G.nodes(data=True) if d["kind"] == "population"}
-    pf_inter = set()
-    for n, d in G.nodes(data=True):
-        if d.get("kind") == "population" and d.get("interneuron"):
-            srcs = {u for u, _, e in G.in_edges(n, data=True) if e["kind"] == "synapse" and e["type"] != "inhibitory"}
-            if srcs and all(role.get(u) == "PF" for u in srcs):
-                pf_inter.add(n)
+    pf_inter = pf_interneurons(G)
     for s in net.synapses:
         if role.get(s.target) == "PF" or s.target in pf_inter:
             bucket(net.populations[s.target].instance).setdefault("pf_parameters", 0)

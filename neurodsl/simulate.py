@@ -115,14 +115,8 @@ class SimulationResult:
         return s[member, :, self.state_labels.index(key)]
 
     def save(self, out_dir: str | Path) -> Path:
-        d = Path(out_dir)
-        d.mkdir(parents=True, exist_ok=True)
-        tmp = d / "traces.tmp.npz"
-        np.savez_compressed(tmp, t=self.t, outputs=self.outputs, states=self.states,
-                            names=np.array(self.names), state_labels=np.array(self.state_labels))
-        tmp.replace(d / "traces.npz")
-        _write_json(d / "run.json", self.meta)
-        return d
+        return save_run(out_dir, self.meta, t=self.t, outputs=self.outputs, states=self.states,
+                        names=np.array(self.names), state_labels=np.array(self.state_labels))
 
     @classmethod
     def load(cls, out_dir: str | Path) -> "SimulationResult":
@@ -135,6 +129,17 @@ class SimulationResult:
         if (d / "run.json").exists():
             res.meta = json.loads((d / "run.json").read_text())
         return res
+
+
+def save_run(out_dir: str | Path, meta: dict, **arrays) -> Path:
+    """A run directory: ``traces.npz`` (the arrays) and ``run.json`` (the sidecar), each written atomically."""
+    d = Path(out_dir)
+    d.mkdir(parents=True, exist_ok=True)
+    tmp = d / "traces.tmp.npz"
+    np.savez_compressed(tmp, **arrays)
+    tmp.replace(d / "traces.npz")
+    _write_json(d / "run.json", meta)
+    return d
 
 
 def _write_json(path: Path, obj: Any) -> None:
