@@ -180,6 +180,8 @@ def run(spec: Path,
         noise: float = typer.Option(0.0, help="std of initial joint-angle perturbation (rad)"),
         neural_noise: float = typer.Option(0.0, help="std of initial membrane-potential perturbation (mV)"),
         record_every: int = typer.Option(1, help="record every N physics steps"),
+        video: Path = typer.Option(None, help="also write a video of the run (.mp4 or .gif; headless, MUJOCO_GL=egl)"),
+        camera: str = typer.Option("cat/track", help="camera for --video (cat/track follows the cat, cat/side)"),
         progress: bool = typer.Option(True, help="show a progress bar")) -> None:
     """Run network <-> muscles <-> physics in lock-step on a task; write traces and run.json."""
     from .coupling import ClosedLoop
@@ -188,7 +190,21 @@ def run(spec: Path,
     loop = ClosedLoop(spec, task=task, method=method, substeps=substeps, neural_dt_ms=neural_dt,
                       variables=_parse_sets(set_) or None, **_parse_opts(opt))
     loop.reset(seed=seed, noise=noise, neural_noise_mV=neural_noise)
-    res = loop.run(duration, record_every=record_every, progress=progress and sys.stderr.isatty())
+    rec = None
+    if video is not None:
+        if video.suffix.lower() not in (".mp4", ".gif"):
+            raise SpecError(f"--video {video}: use a .mp4 or .gif file name")
+        from .body.render import Recorder
+
+        rec = Recorder(loop.cat.model, camera=camera, stream_to=video, fps=30)
+    try:
+        res = loop.run(duration, record_every=record_every, progress=progress and sys.stderr.isatty(),
+                       frame=rec.frame if rec else None, frame_every=33)
+    finally:
+        if rec is not None:
+            rec.close()
+    if rec is not None:
+        res.meta["video"] = str(video)
     res.meta.update({"seed": seed, "noise_rad": noise, "neural_noise_mV": neural_noise})
     res.save(out)
     typer.echo(f"ran {res.meta['duration_s']:.3g} s of {res.meta['network']} on task '{task}' in "

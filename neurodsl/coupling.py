@@ -14,6 +14,7 @@ buffers of whole physics steps.  The neural/physics step ratio must be a whole n
 
 from __future__ import annotations
 
+import math
 import time as _time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -290,8 +291,14 @@ class ClosedLoop:
             self._k += 1
 
     def run(self, duration_s: float, record_every: int = 1, progress: bool = False,
-            stop_on_fall: bool = False, fall_height: float | None = None) -> LoopResult:
-        """Run ``duration_s`` seconds from the current state; record every ``record_every`` steps."""
+            stop_on_fall: bool = False, fall_height: float | None = None,
+            frame: Any = None, frame_every: int = 33) -> LoopResult:
+        """Run ``duration_s`` seconds from the current state; record every ``record_every`` steps.
+
+        ``frame(data)`` (e.g. a video recorder's ``frame``) is called every ``frame_every`` steps.
+        """
+        if frame is not None:
+            record_every = math.gcd(record_every, frame_every)
         nsteps = int(round(duration_s * 1000.0 / self.dt_ms))
         nrec = nsteps // record_every + 1
         pops = list(self.cn.net.populations)
@@ -321,6 +328,8 @@ class ClosedLoop:
                 k = min(record_every, nsteps - done)
                 self.step(k)
                 done += k
+                if frame is not None and done % frame_every == 0:
+                    frame(self.cat.data)
                 if done % record_every == 0 and r < nrec:
                     self.cat.read_sensors(self._sens)
                     outs[r], sens[r], ts[r] = self.out[pop_idx], self._sens, self.t_ms / 1000.0

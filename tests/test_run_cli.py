@@ -1,0 +1,44 @@
+"""`neurodsl run` end to end: closed loop, sidecar, summary, figures and a video of the run."""
+
+import json
+import subprocess
+import sys
+
+from conftest import ROOT
+
+SPEC = ROOT / "networks" / "habu2019_cat.yaml"
+
+
+def cli(*args):
+    return subprocess.run([sys.executable, "-m", "neurodsl", *map(str, args)], capture_output=True, text=True)
+
+
+def test_run_summary_plot_video(tmp_path):
+    out = tmp_path / "run"
+    r = cli("run", SPEC, "--task", "suspended", "--duration", "1.5", "--out", out, "--video", out / "run.mp4",
+            "--no-progress")
+    assert r.returncode == 0, r.stderr
+    meta = json.loads((out / "run.json").read_text())
+    assert meta["task"] == "suspended" and meta["physics_dt_ms"] == 1.0 and "mujoco" in meta["versions"]
+    assert meta["resolved_spec"]["populations"]["LF.PFtd"]["model"] == "markin_pf"
+    s = json.loads(cli("summary", out, "--json", "--transient", "0.3").stdout)
+    for key in ("speed_mps", "period_s", "duty_factor", "hildebrand_lags", "gait", "fall", "real_time_factor",
+                "liftoff_sequence", "roll_range_deg", "legs", "cpg", "joint_range_deg"):
+        assert key in s
+    assert s["fall"]["time_s"] is None  # suspended: cannot fall
+    assert cli("plot", out).returncode == 0
+    for f in ("activity_LF.png", "joint_angles.png", "hip_phase.png", "footfalls.png", "leg_loads.png", "roll.png"):
+        assert (out / f).stat().st_size > 5000, f
+    import imageio.v2 as iio
+
+    assert iio.get_reader(out / "run.mp4").count_frames() == 45  # 1.5 s at 30 frames/s
+
+
+def test_run_rejects_bad_task_option(tmp_path):
+    r = cli("run", SPEC, "--task", "slope", "--opt", "angel=9", "--duration", "0.1", "--out", tmp_path / "x")
+    assert r.returncode == 2 and "angle" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_run_rejects_bad_neural_step(tmp_path):
+    r = cli("run", SPEC, "--neural-dt", "0.3", "--duration", "0.1", "--out", tmp_path / "x")
+    assert r.returncode == 2 and "whole number" in r.stderr
