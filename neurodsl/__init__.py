@@ -6,11 +6,16 @@ The layers, each usable alone:
   :class:`ResolvedNetwork` (names, units, expressions over named variables resolved);
 * graph — :func:`build_graph` makes a typed networkx graph and checks references;
 * compile — :func:`compile_network` lays out arrays and loads generated numba kernels;
-* integrate — :func:`simulate` composes a compiled network, an integrator and a recorder.
+* integrate — :func:`simulate` composes a compiled network, an integrator and a recorder;
+* couple — :class:`ClosedLoop` runs a network in lock-step with a body (``neurodsl.body``) on a task;
+* analyse — :func:`rhythm_summary`, :func:`gait_summary`; tune — ``neurodsl.tune``.
+
+The body layer (MuJoCo, dm_control) is imported only when a closed loop is built.
 """
 
 __version__ = "0.1.0"
 
+from .analysis.gait import gait_summary  # noqa: E402
 from .analysis.rhythm import bursts, rhythm_summary  # noqa: E402
 from .compile import CompiledNetwork, compile_network  # noqa: E402
 from .errors import Diagnostic, NumericError, SpecError, SpecWarning  # noqa: E402
@@ -19,7 +24,17 @@ from .graph import build_graph  # noqa: E402
 from .simulate import SimulationResult, simulate  # noqa: E402
 from .spec.resolve import ResolvedNetwork, library_models, load_network  # noqa: E402
 
+
+def __getattr__(name):  # lazy: the closed loop pulls in mujoco and dm_control
+    if name in ("ClosedLoop", "LoopResult"):
+        from . import coupling
+
+        return getattr(coupling, name)
+    raise AttributeError(f"module 'neurodsl' has no attribute '{name}'")
+
+
 __all__ = [
+    "ClosedLoop", "LoopResult", "gait_summary",
     "__version__", "load_network", "ResolvedNetwork", "build_graph", "compile_network", "CompiledNetwork",
     "simulate", "SimulationResult", "rhythm_summary", "bursts", "parse_expr", "library_models",
     "Diagnostic", "SpecError", "NumericError", "SpecWarning",
