@@ -26,10 +26,13 @@ _LOOP = None
 def names_and_bounds(net):
     keep = []
     for n, v in net.variables.items():
-        if n.startswith(("f_", "h_", "ks_", "leq_")) or n in ("d", "c_rgf", "c_rge", "tau_rg", "alpha", "beta",
-                                                             "w_Ia", "w_load", "lam", "w_inab", "c_pf", "k1"):
+        if n.startswith(("f_", "h_", "ks_", "leq_")) or n in ("w_Ia", "w_load", "lam", "w_inab", "k1"):
+            # the rhythm generator's parameters (d, drive gains, tau_h, alpha, beta) stay as tuned in
+            # the suspended stage, as in the paper's procedure
             lo = v.min if v.min is not None else 0.0
             hi = v.max if v.max is not None else 4.0
+            if n == "w_load":
+                hi = 1.5
             keep.append((n, lo, hi))
     return keep
 
@@ -55,7 +58,14 @@ def fitness_of(res, window=0.5):
         else:
             loco = 0.0
     dist = float(x[-1] - x[0])
-    return best + 0.5 * max(0.0, min(dist, 10.0)), {"loco_s": best, "survived_s": float(t[-1]),
+    # the CPG must keep oscillating: scale by the fraction of expected RG-F bursts (period ~0.65 s)
+    from neurodsl.analysis.rhythm import bursts
+
+    dur = float(t[-1] - t[0])
+    expect = max(1.0, dur / 0.65 - 1.0)
+    got = np.mean([len(bursts(res.t[k] * 1000.0, res.output(f"{leg}.RG-F")[k])) for leg in ("LF", "RF", "LH", "RH")])
+    rhythm = min(1.0, got / expect)
+    return (best + 0.5 * max(0.0, min(dist, 10.0))) * rhythm, {"rhythm": round(float(rhythm), 2),"loco_s": best, "survived_s": float(t[-1]),
                                                                      "distance_m": dist, "fell": fell}
 
 
