@@ -321,3 +321,29 @@ def test_reference_documents_every_key_of_the_schema():
             if f"`{k}`" not in text and f"`{k}:" not in text:
                 missing.append(f"{name}.{k}")
     assert not missing, "keys not documented in docs/language.md: " + ", ".join(missing)
+
+
+def test_direct_half_centre_variant_behaves_as_the_tutorial_says(tmp_path):
+    """Tutorial §8: alternation at w_inh = 1.7, co-activity at 1.0, one winner at 2.2."""
+    from neurodsl.analysis.rhythm import bursts, phase_lag
+    from neurodsl.simulate import simulate
+
+    (b,) = [b for b in blocks_of(ROOT / "docs" / "tutorial.md") if b.file == "half_centre_direct.yaml"]
+    path = _materialise(b, tmp_path)
+    net = load_network(path)
+
+    def run(w):
+        res = simulate(net, duration="10 s", variables={"w_inh": w})
+        keep = res.t > 2000.0
+        return res.t[keep], res.output("RG-F")[keep], res.output("RG-E")[keep]
+
+    t, f, e = run(1.7)
+    bf, be = bursts(t, f), bursts(t, e)
+    assert len(bf) >= 4 and len(be) >= 4
+    period = float(np.mean(np.diff([x.onset for x in bf])))
+    assert 700.0 < period < 1400.0
+    assert abs(phase_lag(bf, be, period) - 0.5) < 0.1
+    t, f, e = run(1.0)  # tonic together
+    assert np.ptp(f) < 0.01 and np.ptp(e) < 0.01 and abs(f.mean() - e.mean()) < 0.01 and f.mean() > 0.05
+    t, f, e = run(2.2)  # winner takes all
+    assert max(f.max(), e.max()) > 0.1 and min(f.max(), e.max()) < 1e-3
