@@ -347,3 +347,14 @@ def test_direct_half_centre_variant_behaves_as_the_tutorial_says(tmp_path):
     assert np.ptp(f) < 0.01 and np.ptp(e) < 0.01 and abs(f.mean() - e.mean()) < 0.01 and f.mean() > 0.05
     t, f, e = run(2.2)  # winner takes all
     assert max(f.max(), e.max()) > 0.1 and min(f.max(), e.max()) < 1e-3
+
+
+def test_lone_rg_neuron_is_tonic_as_the_tutorial_says(tmp_path):
+    """Tutorial §1: alone at d = 1.4 the RG neuron settles into tonic activity, output about 0.19."""
+    from neurodsl.simulate import simulate
+
+    (b,) = [b for b in blocks_of(ROOT / "docs" / "tutorial.md") if b.file == "one_rg.yaml"]
+    res = simulate(load_network(_materialise(b, tmp_path)), duration="5 s")
+    o = res.output("RG-F")[res.t > 2000.0]
+    assert np.ptp(o) < 0.01
+    assert abs(float(o.mean()) - 0.19) < 0.02
