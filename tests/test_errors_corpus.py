@@ -335,3 +335,39 @@ def test_cli_validate_whole_corpus_without_traceback(validate_cli):
             rel = Path(e.file).relative_to(BAD.resolve()).as_posix()
             head = f"{rel}:{e.line}:{e.col}: " + ("" if e.path == "-" else f"{e.path}: ")
             assert any(ln.startswith(head) and e.msg in ln for ln in lines), f"{head}{e.msg}"
+
+
+def test_json_schema_forbids_unknown_keys_everywhere():
+    from neurodsl.spec.schema import NetworkSpec
+
+    s = NetworkSpec.model_json_schema()
+    assert s["additionalProperties"] is False
+    for name, d in s["$defs"].items():
+        if d.get("type") == "object" and "properties" in d:
+            assert d.get("additionalProperties") is False, name
+
+
+@pytest.mark.xfail(strict=True, reason="schema.py SynapseSpec: the JSON Schema (neurodsl schema) describes only the "
+                   "long form (required source/target/weight/type, additionalProperties false), so an editor "
+                   "using it flags every documented shorthand synapse '- A -> B: 0.4' as invalid")
+def test_json_schema_accepts_the_synapse_shorthand():
+    from neurodsl.spec.schema import NetworkSpec
+
+    s = NetworkSpec.model_json_schema()
+    items = s["properties"]["synapses"]["items"]
+    alts = items.get("anyOf") or items.get("oneOf") or [items]
+
+    def resolve(x):
+        return s["$defs"][x["$ref"].split("/")[-1]] if "$ref" in x else x
+
+    def accepts_shorthand(x):
+        x = resolve(x)
+        if x.get("type") not in (None, "object"):
+            return False
+        if x.get("required") and "A -> B" not in x.get("required"):
+            return False
+        if x.get("additionalProperties") is False and not x.get("patternProperties"):
+            return False
+        return True
+
+    assert any(accepts_shorthand(a) for a in alts)
