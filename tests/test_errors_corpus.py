@@ -347,9 +347,6 @@ def test_json_schema_forbids_unknown_keys_everywhere():
             assert d.get("additionalProperties") is False, name
 
 
-@pytest.mark.xfail(strict=True, reason="schema.py SynapseSpec: the JSON Schema (neurodsl schema) describes only the "
-                   "long form (required source/target/weight/type, additionalProperties false), so an editor "
-                   "using it flags every documented shorthand synapse '- A -> B: 0.4' as invalid")
 def test_json_schema_accepts_the_synapse_shorthand():
     from neurodsl.spec.schema import NetworkSpec
 

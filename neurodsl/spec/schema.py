@@ -107,6 +107,19 @@ class SynapseSpec(StrictModel):
     ``{"In-E -| RG-F": 2.2}`` (inhibitory; ``-o`` is accepted too).
     """
 
+    @classmethod
+    def __get_pydantic_json_schema__(cls, core_schema, handler):
+        """The JSON Schema admits both forms, so editors accept the documented shorthand."""
+        long_form = handler(core_schema)
+        if "$ref" in long_form:
+            long_form = handler.resolve_ref_schema(long_form)
+        shorthand = {
+            "type": "object", "minProperties": 1, "maxProperties": 1, "additionalProperties": False,
+            "patternProperties": {r"^\S+\s*(->|-\||-o)\s*\S+$": {"type": ["number", "string"]}},
+            "description": "shorthand: 'SOURCE -> TARGET: weight' (excitatory) or 'SOURCE -| TARGET: weight' (inhibitory)",
+        }
+        return {"title": "SynapseSpec", "anyOf": [dict(long_form), shorthand]}
+
     @model_validator(mode="before")
     @classmethod
     def _shorthand(cls, data):
