@@ -408,7 +408,9 @@ def main(argv: list[str] | None = None) -> None:
     warnings.filterwarnings("ignore", module="glfw")
     _register_plugins()
     try:
-        app(args=argv, standalone_mode=False)
+        rv = app(args=argv, standalone_mode=False)
+        if isinstance(rv, int) and not isinstance(rv, bool) and rv != 0:
+            sys.exit(rv)  # typer.Exit(code) comes back as a return value in non-standalone mode
     except SpecError as e:
         print(e.format(), file=sys.stderr)
         sys.exit(2)

@@ -136,7 +136,10 @@ def _translate(node: ast.AST, depth: int = 0) -> Expr:
         if isinstance(v, bool):
             return Num(1.0 if v else 0.0)
         if isinstance(v, (int, float)):
-            return Num(float(v))
+            try:
+                return Num(float(v))
+            except OverflowError:
+                raise ExprError("number too large for a double-precision float", _col(node)) from None
         raise ExprError(f"only numbers are allowed as constants, not {type(v).__name__} {v!r}", _col(node))
     if isinstance(node, ast.Name):
         n = node.id
@@ -214,7 +217,10 @@ def parse_expr(text: str | float | int) -> Expr:
     if isinstance(text, bool):
         raise ExprError("expected an expression, got a boolean")
     if isinstance(text, (int, float)):
-        return Num(float(text))
+        try:
+            return Num(float(text))
+        except OverflowError:
+            raise ExprError("number too large for a double-precision float") from None
     if not isinstance(text, str):
         raise ExprError(f"expected an expression string, got {type(text).__name__}")
     s = text.strip()

@@ -154,7 +154,12 @@ def parse_unit(text: str) -> tuple[float, Dim]:
             raise UnitError(f"cannot parse unit '{text}' (use '*' or '/' between units)")
         f, d = _unit_symbol(m.group("sym"))
         e = float(m.group("exp")) if m.group("exp") else 1.0
-        scale *= f ** (sign * e)
+        if abs(e) > 12:
+            raise UnitError(f"unit power {m.group('exp')} in '{text}' is out of range")
+        try:
+            scale *= f ** (sign * e)
+        except OverflowError:
+            raise UnitError(f"unit '{text}' is out of range") from None
         dim = dim * (d ** (sign * e))
         expect_sym = False
         sign = 1

@@ -238,9 +238,6 @@ def test_cli_validate_warnings_exit_0_unless_strict(validate_cli, tmp_path):
     assert "w.yaml:4:3: populations.B: warning: population 'B' is unreachable" in r.stdout + r.stderr
 
 
-@pytest.mark.xfail(strict=True, reason="cli.py main(): with standalone_mode=False click *returns* the exit code "
-                   "of typer.Exit(1) instead of raising, and main() ignores the return value, so "
-                   "`validate --strict` exits 0 despite warnings")
 def test_cli_validate_strict_fails_on_warnings(validate_cli, tmp_path):
     spec = tmp_path / "w.yaml"
     spec.write_text("neurodsl: 1\npopulations:\n  A: {model: markin_rg}\n  B: {model: markin_rg}\n"

@@ -543,8 +543,6 @@ def test_to_text_round_trips_non_finite_constants():
     assert to_text(back) == t
 
 
-@pytest.mark.xfail(strict=True, reason="expr._translate does float(v) on an int constant: a literal with more "
-                   "than 308 digits raises OverflowError instead of ExprError")
 def test_huge_integer_literal_is_an_expr_error():
     with pytest.raises(ExprError):
         parse_expr("1" + "0" * 400)

@@ -426,9 +426,6 @@ def test_a_file_may_redefine_a_builtin_model(tmp_path):
     assert any("duplicate model 'markin_interneuron'" in d.message for d in ei.value.diagnostics)
 
 
-@pytest.mark.xfail(strict=True, reason="resolve.py keeps variable dimensions in the module-global _VAR_DIMS, "
-                   "cleared only after the variables section is parsed: a variable 'c2: cap' picks up the "
-                   "dimension of 'cap' from the previously loaded network (stale state across loads)")
 def test_loading_one_network_does_not_change_another(tmp_path):
     first = write(tmp_path, "n1.yaml", "neurodsl: 1\nvariables: {cap: 30 ms}\n")
     second = write(tmp_path, "n2.yaml", """\

@@ -152,8 +152,6 @@ def test_prefix_does_not_shadow_base_units():
     assert parse_unit("Ms") == (pytest.approx(1e9), TIME)
 
 
-@pytest.mark.xfail(strict=True, reason="units.parse_unit computes scale ** exponent with floats: 'km^999' raises "
-                   "OverflowError (a traceback from a spec) instead of UnitError")
 def test_absurd_unit_powers_are_unit_errors():
     with pytest.raises(UnitError):
         parse_quantity("1 km^999")

@@ -307,7 +307,11 @@ def _parse_value(raw: Any, where: Where, sources, c: Collector, allowed: set[str
         c.add(where.diag(sources, f"expected a number or an expression, got {raw!r}"))
         return None
     if isinstance(raw, (int, float)):
-        return Value(Num(float(raw)))
+        try:
+            return Value(Num(float(raw)))
+        except OverflowError:
+            c.add(where.diag(sources, "number too large for a double-precision float"))
+            return None
     if isinstance(raw, str):
         try:
             q = parse_quantity(raw)
@@ -342,6 +346,16 @@ def _parse_value(raw: Any, where: Where, sources, c: Collector, allowed: set[str
             e = substitute(e, {k: v.expr for k, v in scope.items() if k in syms})
         if isinstance(e, Sym) and e.name in _VAR_DIMS:
             return Value(e, _VAR_DIMS[e.name])  # a named variable written with a unit keeps its dimension
+        if syms and all(x in _VAR_DIMS for x in syms):
+            # an expression of unit-carrying variables has a dimension too ('2 * t2' is a time)
+            from ..expr import FLEX, infer_dim
+
+            try:
+                d = infer_dim(e, _VAR_DIMS)
+            except ExprError as ex:
+                c.add(where.diag(sources, str(ex)))
+                return None
+            return Value(e, None if d is FLEX else d)
         return Value(e)
     c.add(where.diag(sources, f"expected a number, a quantity such as '20 pF' or an expression, "
                      f"got {type(raw).__name__}"))
@@ -380,6 +394,7 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
     """Load, merge, resolve and check a network file; raise :class:`SpecError` with every problem."""
     L = _Loader()
     c, sources = L.c, L.sources
+    _VAR_DIMS.clear()  # per load: dimensions of this network's variables only
     path = Path(path)
     fragments = L.read(path, (), None)
     c.raise_if_errors()
@@ -459,8 +474,8 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
         v = _parse_value(vs.value, vw, sources, c, var_names - {n}, what=f"variable '{n}'")
         if v is not None:
             variables[n] = Variable(n, v.expr, vs.min, vs.max, vs.description, w, v.dim)
-    _VAR_DIMS.clear()
-    _VAR_DIMS.update({n: v.dim for n, v in variables.items() if v.dim is not None})
+            if v.dim is not None:
+                _VAR_DIMS[n] = v.dim
     # cycles among variables
     _check_variable_cycles(variables, sources, c)
 
