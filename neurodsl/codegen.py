@@ -35,7 +35,7 @@ from .model import ModelIR
 
 __all__ = ["generate_module", "load_kernels", "cache_dir"]
 
-KERNEL_VERSION = "11"
+KERNEL_VERSION = "13"
 
 
 def cache_dir() -> Path:
@@ -190,11 +190,12 @@ def table_value(tab_t, tab_v, tab_n, tab_hold, b, j, t):
 
 
 @njit(cache=True, error_model='numpy')
-def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, want_lin=True, fresh_fb=True):
+def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, want_lin=True, fresh_fb=True, out_ready=False):
     (P, W, syn_src, syn_tgt, syn_ch, tab_t, tab_v, tab_n, tab_hold, drv_tab, dg_drv, dg_tgt,
      dg_ch, DG, u_tab, u_ext, FP, fbt_path, fbt_tgt, fbt_ch, FW, layout) = net
     Pb = P[b]
-    outputs(t, yb, Pb, out, layout)
+    if not out_ready:  # out_ready: the caller has just computed the outputs of this very state
+        outputs(t, yb, Pb, out, layout)
     G[:, :] = 0.0
     for s in range(syn_src.shape[0]):
         G[syn_ch[s], syn_tgt[s]] += W[b, s] * out[syn_src[s]]
@@ -217,18 +218,19 @@ def evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, want_lin=True, f
 
 @njit(cache=True, error_model='numpy')
 def _phi(z):
-    if abs(z) < 1e-6:
-        return 1.0 - 0.5 * z
+    """(1 - exp(-z)) / z; a 4-term series below |z| = 0.02 (relative error < 2e-9, no exp)."""
+    if abs(z) < 0.02:
+        return 1.0 - z * (0.5 - z * (1.0 / 6.0 - z * (1.0 / 24.0)))
     return (1.0 - math.exp(-z)) / z
 
 
 @njit(cache=True, error_model='numpy')
-def step_member(yb, t, h, nsub, method, b, net, ext, work):
+def step_member(yb, t, h, nsub, method, b, net, ext, work, out_ready=False):
     out, G, dydt, lin, u, fbv, dv, k1, k2, k3, k4, ys = work
     S = yb.shape[0]
-    for _ in range(nsub):
+    for sub in range(nsub):
         if method == 0:  # exponential Euler (frozen-conductance linearisation)
-            evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv)
+            evaluate(t, yb, b, net, ext, out, G, dydt, lin, u, fbv, dv, True, True, out_ready and sub == 0)
             for i in range(S):
                 yb[i] += h * dydt[i] * _phi(lin[i] * h)
         elif method == 1:  # classic RK4
@@ -356,9 +358,11 @@ def run(Y, t0, h, nsub, method, nsteps, rec_every, rec_state, rec_out, buf_state
         fail_step[b] = -1
         status[b] = -1
         for n in range(nsteps + 1):
+            out_fresh = False
             if n % rec_every == 0 and r < buf_state.shape[1]:
                 if rec_out.shape[0] > 0:
                     outputs(t, yb, net[0][b], out, net[21])
+                    out_fresh = True
                     for j in range(rec_out.shape[0]):
                         buf_out[b, r, j] = out[rec_out[j]]
                 for j in range(rec_state.shape[0]):
@@ -366,7 +370,7 @@ def run(Y, t0, h, nsub, method, nsteps, rec_every, rec_state, rec_out, buf_state
                 r += 1
             if n == nsteps:
                 break
-            s = step_member(yb, t, h, nsub, method, b, net, ext, work)
+            s = step_member(yb, t, h, nsub, method, b, net, ext, work, out_fresh)
             t = t0 + (n + 1) * h * nsub
             if s >= 0:
                 status[b] = s
