@@ -237,6 +237,56 @@ class _Loader:
         self.c = Collector()
         self.sources: dict[str, SourceMap] = {}
         self.files: list[str] = []
+        self.pruned_names: set[str] = set()  # entries dropped because their structure was invalid
+        self.include_failed = False
+
+    def _pruned(self, doc: Document, err) -> Optional[NetworkSpec]:
+        """The document without the entries that failed validation, so that the rest can still be
+        resolved and its problems reported in the same pass (their errors are already collected).
+
+        Unknown keys are dropped; an entry with a wrong value is dropped whole (a population, a
+        drive...), a list section with a bad item is dropped whole (so later items keep their
+        positions).  Names dropped are remembered: references to them are not reported again."""
+        import copy
+
+        from pydantic import ValidationError
+
+        data = copy.deepcopy(doc.data)
+        for _ in range(8):
+            for e in err.errors(include_url=False):
+                loc = [x for x in e["loc"]]
+                cur, path = data, []
+                for part in loc:  # the part of loc that exists in the data
+                    if isinstance(cur, dict) and part in cur:
+                        path.append(part)
+                        cur = cur[part]
+                    elif isinstance(cur, list) and isinstance(part, int) and 0 <= part < len(cur):
+                        path.append(part)
+                        cur = cur[part]
+                    else:
+                        break
+                if not path:
+                    continue
+                if isinstance(data.get(path[0]), list):
+                    data[path[0]] = []  # a list section: drop it whole
+                    continue
+                if e["type"] == "extra_forbidden" and len(path) == len([x for x in loc if not (isinstance(x, str) and "[" in x)]):
+                    target_path = path  # the unknown key itself
+                else:
+                    target_path = path[:2] if len(path) >= 2 else path[:1]
+                parent = data
+                for part in target_path[:-1]:
+                    parent = parent[part] if isinstance(parent, (dict, list)) else parent
+                if isinstance(parent, dict) and target_path[-1] in parent:
+                    if len(target_path) == 2 and target_path[0] in ("populations", "circuits", "drives", "feedback",
+                                                                     "models", "variables", "instances"):
+                        self.pruned_names.add(str(target_path[1]))
+                    del parent[target_path[-1]]
+            try:
+                return NetworkSpec.model_validate(data)
+            except ValidationError as err2:
+                err = err2
+        return None
 
     # -- files and includes ------------------------------------------------------------------
     def read(self, path: Path, stack: tuple[Path, ...], where: Optional[Where]) -> list[tuple[Document, NetworkSpec]]:
@@ -260,19 +310,22 @@ class _Loader:
         if not isinstance(doc.data, dict):
             self.c.add(doc.source.diag((), "a network file must be a mapping at the top level"))
             return []
+        from pydantic import ValidationError
+
         try:
             spec = NetworkSpec.model_validate(doc.data)
-        except Exception as err:  # pydantic.ValidationError
-            from pydantic import ValidationError
-
-            if isinstance(err, ValidationError):
-                self.c.extend(pydantic_diagnostics(err, doc, NetworkSpec))
+        except ValidationError as err:
+            self.c.extend(pydantic_diagnostics(err, doc, NetworkSpec))
+            spec = self._pruned(doc, err)
+            if spec is None:
                 return []
-            raise
         out: list[tuple[Document, NetworkSpec]] = []
         for i, inc in enumerate(spec.include):
             ip = (path.parent / inc)
-            out += self.read(ip, (*stack, rp), Where(doc.file, ("include", i)))
+            got = self.read(ip, (*stack, rp), Where(doc.file, ("include", i)))
+            if not got:
+                self.include_failed = True  # names it defines would be reported as unknown: stop here
+            out += got
         out.append((doc, spec))
         return out
 
@@ -397,7 +450,8 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
     _VAR_DIMS.clear()  # per load: dimensions of this network's variables only
     path = Path(path)
     fragments = L.read(path, (), None)
-    c.raise_if_errors()
+    if not fragments or L.include_failed:
+        c.raise_if_errors()
     main_doc, main_spec = fragments[-1]
 
     # ---- merge sections (library models first, then includes, then this file)
@@ -719,6 +773,26 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
         if dn in drives:
             drives[dn].targets.extend(tg)
 
+    # circuits that no instance uses are still checked: their models and parameters must exist
+    used_circuits = {inst.circuit for inst in instances.values()}
+    for cname, circ in circuits.items():
+        if cname in used_circuits:
+            continue
+        cw = circ_where[cname]
+        for pn, ps in circ.populations.items():
+            pw = Where(cw.file, cw.path + ("populations", pn))
+            if ps.model not in model_specs:
+                c.add(Where(pw.file, pw.path + ("model",)).diag(
+                    sources, f"unknown model '{ps.model}'" + did_you_mean(ps.model, model_specs)))
+            elif ps.model in models:
+                for par in ps.parameters:
+                    if par not in models[ps.model].param_defaults:
+                        c.add(Where(pw.file, pw.path + ("parameters", par)).diag(
+                            sources, f"model '{ps.model}' has no parameter '{par}'"
+                            + did_you_mean(par, models[ps.model].params), key=True))
+        if not c.has_errors:
+            c.add(cw.diag(sources, f"circuit '{cname}' is not used by any instance", severity="warning", key=True))
+
     monitors = []
     for m, w in mon_raw:
         every = _time_ms(m.every, Where(w.file, w.path + ("every",)), sources, c)
@@ -771,6 +845,7 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
                 c.add(Where(sw.file, sw.path + (key,)).diag(sources, f"{key} must be positive"))
         if sim.substeps < 1:
             c.add(Where(sw.file, sw.path + ("substeps",)).diag(sources, "substeps must be greater than or equal to 1"))
+    attempted |= L.pruned_names
     if c.has_errors:
         # report dangling names together with the other problems (the graph layer's check would
         # only run once everything else is fixed); names whose definition failed do not count
