@@ -66,27 +66,22 @@ class Recorder:
 
     @classmethod
     def from_monitors(cls, cn: CompiledNetwork, dt: float) -> "Recorder":
-        """Outputs of every population always; state variables as the spec's monitors ask."""
+        """Outputs of every population always; state variables as the spec's monitors ask (every V
+        without monitors).  One sampling grid for all: the finest monitor interval, in whole steps."""
         pops = list(cn.net.populations)
         out_idx = np.array([cn.index[p] for p in pops], dtype=np.int64)
+        monitors = cn.net.monitors or []
         labels: list[str] = []
-        every = dt
-        for m in cn.net.monitors or []:
-            every = min(every, m.every_ms) if m.every_ms >= dt else every
-            targets = pops if m.populations == "all" else m.populations
-            for p in targets:
+        for m in monitors:
+            for p in (pops if m.populations == "all" else m.populations):
                 for v in m.variables:
-                    if v == "out":
-                        continue
                     key = f"{p}.{v}"
-                    if key in cn.state_names and key not in labels:
+                    if v != "out" and key in cn.state_names and key not in labels:
                         labels.append(key)
-        if not cn.net.monitors:
+        if not monitors:
             labels = [s for s in cn.state_names if s.endswith(".V")]
         idx = np.array([cn.state_names.index(k) for k in labels], dtype=np.int64)
-        steps = max(1, int(round(every / dt))) if cn.net.monitors else 1
-        if cn.net.monitors:
-            steps = max(1, int(round(min(m.every_ms for m in cn.net.monitors) / dt)))
+        steps = max(1, int(round(min(m.every_ms for m in monitors) / dt))) if monitors else 1
         return cls(idx, labels, out_idx, pops, steps)
 
 
