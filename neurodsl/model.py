@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from .errors import Diagnostic, did_you_mean
-from .expr import Expr, ExprError, diff, free_symbols, infer_dim, parse_equation, parse_expr, to_text
+from .expr import Expr, ExprError, Un, diff, free_symbols, infer_dim, parse_equation, parse_expr, to_text
 from .units import DIMENSIONLESS, TIME, Dim, UnitError, dim_name, parse_quantity, parse_unit
 
 __all__ = ["ModelIR", "build_model", "RESERVED"]
@@ -302,7 +302,7 @@ def build_model(name: str, models: dict, where: Callable[[tuple, str], Diagnosti
 
     # exponential Euler: B_x = -∂f/∂x, derived names held constant (frozen-conductance linearisation)
     dmap = {n: parsed[n] for n in order}
-    lin = {s: diff(Un_neg(rhs[s]), s, derived=dmap, frozen=True) for s in state}
+    lin = {s: diff(Un("-", rhs[s]), s, derived=dmap, frozen=True) for s in state}
     ir = ModelIR(
         name=name, description=m["description"], state=state, state_init=state_init,
         state_dims=state_dims, params=params, param_defaults=defaults, param_dims=pdims,
@@ -310,12 +310,6 @@ def build_model(name: str, models: dict, where: Callable[[tuple, str], Diagnosti
         output=out_expr, tags=m["tags"], linear_coeff=lin,
     )
     return ir, diags
-
-
-def Un_neg(e: Expr) -> Expr:
-    from .expr import Un
-
-    return Un("-", e)
 
 
 def _fixdim(d):

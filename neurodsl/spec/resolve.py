@@ -415,18 +415,10 @@ def _parse_value(raw: Any, where: Where, sources, c: Collector, allowed: set[str
     return None
 
 
-class _WithWhat(dict):
-    """Sources plus the name of the quantity being read (for messages such as 'duration has ...')."""
-
-    def __init__(self, sources, what):
-        super().__init__(sources)
-        self.what = what
-
-
-def _time_ms(raw: Any, where: Where, sources, c: Collector) -> Optional[float]:
+def _time_ms(raw: Any, where: Where, sources, c: Collector, what: str = "time") -> Optional[float]:
     try:
         q = parse_quantity(raw)
-        return q.to(TIME, getattr(sources, "what", "time"))
+        return q.to(TIME, what)
     except UnitError as e:
         c.add(where.diag(sources, str(e)))
         return None
@@ -840,7 +832,7 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
                 sim.method, ["rk4", "exp_euler", "exp_midpoint", "euler", "solve_ivp:LSODA"])
                 + " (rk4, exp_euler, exp_midpoint, euler, solve_ivp:<scipy method>)"))
         for key in ("duration", "dt"):
-            v = _time_ms(getattr(sim, key), Where(sw.file, sw.path + (key,)), _WithWhat(sources, key), c)
+            v = _time_ms(getattr(sim, key), Where(sw.file, sw.path + (key,)), sources, c, what=key)
             if v is not None and v <= 0:
                 c.add(Where(sw.file, sw.path + (key,)).diag(sources, f"{key} must be positive"))
         if sim.substeps < 1:
