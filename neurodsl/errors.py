@@ -122,7 +122,9 @@ class Collector:
 
     def raise_if_errors(self) -> None:
         if self.has_errors:
-            raise SpecError(sorted(self.diagnostics, key=lambda d: (d.file, d.line, d.col)))
+            # the same problem found twice (a circuit instantiated twice) is reported once
+            unique = list(dict.fromkeys(self.diagnostics))
+            raise SpecError(sorted(unique, key=lambda d: (d.file, d.line, d.col)))
 
     @property
     def warnings(self) -> list[Diagnostic]:

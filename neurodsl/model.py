@@ -127,6 +127,7 @@ def build_model(name: str, models: dict, where: Callable[[tuple, str], Diagnosti
         diags.append(where(path, msg))
 
     state, state_init, state_dims = [], {}, {}
+    bad_dims: set[str] = set()  # declared names whose unit failed: no dimension checks against them
     for s, v in m["state"].items():
         if not s.isidentifier() or s.startswith("__") or s in RESERVED:
             err(("state", s), f"'{s}' is not a valid state variable name")
@@ -145,6 +146,11 @@ def build_model(name: str, models: dict, where: Callable[[tuple, str], Diagnosti
             state_dims[s] = d
         except UnitError as e:
             err(("state", s), str(e))
+            # keep the name declared (its error is reported): its equation and uses are not errors too
+            state.append(s)
+            state_init[s] = 0.0
+            state_dims[s] = DIMENSIONLESS
+            bad_dims.add(s)
     params, defaults, pdims = [], {}, {}
     for p, v in m["parameters"].items():
         if not p.isidentifier() or p.startswith("__") or p in RESERVED:
@@ -245,9 +251,14 @@ def build_model(name: str, models: dict, where: Callable[[tuple, str], Diagnosti
                 ok = False
         return ok
 
+    tainted = set(bad_dims)  # names whose dimension is unknown because a unit failed (already reported)
     for dn in order:
         e = parsed[dn]
-        if check_symbols(e, ("derived", dn)):
+        if free_symbols(e) & tainted:
+            check_symbols(e, ("derived", dn))
+            tainted.add(dn)
+            dims[dn] = DIMENSIONLESS
+        elif check_symbols(e, ("derived", dn)):
             try:
                 dims[dn] = _fixdim(infer_dim(e, dims))
             except ExprError as ex:
@@ -257,11 +268,13 @@ def build_model(name: str, models: dict, where: Callable[[tuple, str], Diagnosti
             dims[dn] = DIMENSIONLESS
 
     rhs: dict[str, Expr] = {}
+    equation_failed = False
     for i, text in enumerate(m["equations"]):
         try:
             var, e = parse_equation(text)
         except ExprError as ex:
             err(("equations", i), str(ex))
+            equation_failed = True
             continue
         if var not in state_init:
             err(("equations", i), f"equation for '{var}', which is not a state variable"
@@ -271,6 +284,10 @@ def build_model(name: str, models: dict, where: Callable[[tuple, str], Diagnosti
             err(("equations", i), f"two equations for d{var}/dt")
             continue
         if not check_symbols(e, ("equations", i)):
+            equation_failed = True  # reported; the state does have an equation
+            continue
+        if var in tainted or free_symbols(e) & tainted:
+            rhs[var] = e
             continue
         try:
             d = infer_dim(e, dims)
@@ -284,7 +301,7 @@ def build_model(name: str, models: dict, where: Callable[[tuple, str], Diagnosti
             err(("equations", i), str(ex))
         rhs[var] = e
     for s in state:
-        if s not in rhs and not any(dd.path[:1] == ("equations",) for dd in diags):
+        if s not in rhs and not equation_failed:  # a broken equation may be the missing one
             err(("state", s), f"state variable '{s}' has no equation 'd{s}/dt = ...'")
 
     out_expr: Expr | None = None
@@ -293,7 +310,7 @@ def build_model(name: str, models: dict, where: Callable[[tuple, str], Diagnosti
     else:
         try:
             out_expr = parse_expr(m["output"])
-            if check_symbols(out_expr, ("output",)):
+            if check_symbols(out_expr, ("output",)) and not free_symbols(out_expr) & tainted:
                 infer_dim(out_expr, dims)
         except ExprError as ex:
             err(("output",), str(ex))

@@ -109,6 +109,8 @@ def pydantic_diagnostics(err: ValidationError, doc: Document, model: type[BaseMo
         group = by_loc[loc]
         typeish = [g for g in group if g["type"] in scalar_types | {"dict_type", "model_type",
                                                                       "model_attributes_type", "list_type"}]
+        if typeish and len(typeish) < len(group) and e in typeish:
+            continue  # a specific error (e.g. from the model branch) explains this value: keep only it
         if len(typeish) > 1:
             if typeish[0] is e:
                 got = type(e.get("input")).__name__
