@@ -86,7 +86,7 @@ def draw_graph(G: nx.MultiDiGraph, out: str | Path, title: str | None = None) ->
         rad = 0.15 if G.has_edge(v, u) else 0.0
         a = FancyArrowPatch(pos[u], pos[v], arrowstyle="-|>" if not inhib else "-", mutation_scale=9,
                             connectionstyle=f"arc3,rad={rad}", color=color, lw=_weight_width(d.get("weight", 0), wmax),
-                            shrinkA=11, shrinkB=11, alpha=0.8)
+                            shrinkA=14, shrinkB=16, alpha=0.8)
         ax.add_patch(a)
         if inhib:
             # round head at the target end
