@@ -35,7 +35,7 @@ from .model import ModelIR
 
 __all__ = ["generate_module", "load_kernels", "cache_dir"]
 
-KERNEL_VERSION = "13"
+KERNEL_VERSION = "15"
 
 
 def cache_dir() -> Path:
@@ -266,12 +266,16 @@ def step_member(yb, t, h, nsub, method, b, net, ext, work, out_ready=False):
 
 @njit(cache=True, error_model='numpy')
 def unpack_net(FB, IB, meta, tab_t, tab_v):
-    """The network's arrays as views of the packed buffers (see neurodsl.compile: _pack)."""
-    P = FB[:, meta[0]:meta[1]]
-    W = FB[:, meta[1]:meta[2]]
-    DG = FB[:, meta[2]:meta[3]]
-    FP = FB[:, meta[3]:meta[4]]
-    FW = FB[:, meta[4]:meta[5]]
+    """The network's arrays as views of the packed buffers (see neurodsl.compile: _pack).
+
+    FB holds the float sections one after the other, each a C-contiguous (batch, n) block, so the
+    views below are C-contiguous 2-D arrays (faster indexing than strided column slices)."""
+    B = meta[27]
+    P = FB[meta[0]:meta[1]].reshape((B, (meta[1] - meta[0]) // B))
+    W = FB[meta[1]:meta[2]].reshape((B, (meta[2] - meta[1]) // B))
+    DG = FB[meta[2]:meta[3]].reshape((B, (meta[3] - meta[2]) // B))
+    FP = FB[meta[3]:meta[4]].reshape((B, (meta[4] - meta[3]) // B))
+    FW = FB[meta[4]:meta[5]].reshape((B, (meta[5] - meta[4]) // B))
     syn_src = IB[meta[6]:meta[7]]
     syn_tgt = IB[meta[7]:meta[8]]
     syn_ch = IB[meta[8]:meta[9]]
@@ -286,14 +290,14 @@ def unpack_net(FB, IB, meta, tab_t, tab_v):
     fbt_path = IB[meta[17]:meta[18]]
     fbt_tgt = IB[meta[18]:meta[19]]
     fbt_ch = IB[meta[19]:meta[20]]
-    layout = meta[27:]
+    layout = meta[28:]
     return (P, W, syn_src, syn_tgt, syn_ch, tab_t, tab_v, tab_n, tab_hold, drv_tab, dg_drv, dg_tgt,
             dg_ch, DG, u_tab, u_ext, FP, fbt_path, fbt_tgt, fbt_ch, FW, layout)
 
 
 @njit(cache=True, error_model='numpy')
 def unpack_work(WK, meta):
-    """Scratch arrays as views of one buffer: sizes N, K, S, nu, nf, nd in meta[21:27]."""
+    """Scratch arrays as views of one buffer: sizes N, K, S, nu, nf, nd in meta[21:27] (meta[27]: batch)."""
     N = meta[21]
     K = meta[22]
     S = meta[23]
@@ -408,7 +412,8 @@ def rhs_member(t, yb, b, FB, IB, meta, tab_t, tab_v, ext, WK, dydt):
 
 @njit(cache=True, error_model='numpy')
 def outputs_member(t, yb, b, FB, IB, meta, out):
-    outputs(t, yb, FB[b, meta[0]:meta[1]], out, meta[27:])
+    n = (meta[1] - meta[0]) // meta[27]
+    outputs(t, yb, FB[meta[0] + b * n:meta[0] + (b + 1) * n], out, meta[28:])
 '''
 
 _LOADED: dict[str, object] = {}

@@ -136,10 +136,11 @@ class CompiledNetwork:
         A = self.arrays
         B = self.batch
         floats = [A["P"], A["W"], A["DG"], A["FP"], A["FW"]]
-        foffs = np.cumsum([0] + [f.shape[1] for f in floats])
-        FB = np.zeros((B, max(1, int(foffs[-1]))))
+        # section-major: each section a C-contiguous (B, n) block, one after the other
+        foffs = np.cumsum([0] + [B * f.shape[1] for f in floats])
+        FB = np.zeros(max(1, int(foffs[-1])))
         for f, a in zip(floats, foffs[:-1]):
-            FB[:, a:a + f.shape[1]] = f
+            FB[a:a + f.size] = np.ascontiguousarray(f).ravel()
         ints = [A[k] for k in ("syn_src", "syn_tgt", "syn_ch", "tab_n", "tab_hold", "drv_tab", "dg_drv", "dg_tgt",
                                "dg_ch", "u_tab", "u_ext", "fbt_path", "fbt_tgt", "fbt_ch")]
         ioffs = np.cumsum([0] + [len(x) for x in ints])
@@ -152,8 +153,8 @@ class CompiledNetwork:
         nf = max(1, len(self.pathway_names))
         nd = max(1, len(A["drv_tab"]))
         sizes = [N, K, S, nu, nf, nd]
-        meta = np.array(list(foffs) + list(ioffs) + sizes + list(A["layout"]), dtype=np.int64)
-        assert len(foffs) + len(ioffs) == 21  # the kernels read sizes at meta[21:27], the layout from 27
+        meta = np.array(list(foffs) + list(ioffs) + sizes + [B] + list(A["layout"]), dtype=np.int64)
+        assert len(foffs) + len(ioffs) == 21  # the kernels read sizes at meta[21:27], batch at 27, layout from 28
         self.work_size = N + K * N + 7 * S + nu + nf + nd
         self.net_args = (FB, IB, meta, np.ascontiguousarray(A["tab_t"]), np.ascontiguousarray(A["tab_v"]))
 

@@ -609,6 +609,9 @@ def _emit(e: Expr, sym: Callable[[str], str], call: Callable[[str, list], str], 
             y = _emit(e.b, sym, call, 0)
             rest = f"({y})" if e.op == "*" else f"(1.0 / ({y}))"
             return f"({rest} if ({_emit(e.a.args[0], sym, call, 0)}) >= 0.0 else 0.0)"
+        if call is _py_call and e.op == "*" and isinstance(e.b, Call) and e.b.fn == "heaviside":
+            # y * heaviside(x): the same gate (e.g. Ia feedback only while the leg is loaded)
+            return f"(({_emit(e.a, sym, call, 0)}) if ({_emit(e.b.args[0], sym, call, 0)}) >= 0.0 else 0.0)"
         if e.op == "**":
             if call is _py_call and isinstance(e.b, Num) and e.b.value in (2.0, 3.0, 4.0):
                 # small integer powers as multiplications (pow() is slow in the kernels)

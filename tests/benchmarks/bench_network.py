@@ -66,6 +66,18 @@ def test_network_step_cost():
                 adv(Y, i * 1.0, 1.0, 1, k, *args, ext, work, st)
 
         rows[f"{m}_python_call_step_us"] = _best(loop, 3) / n * 1e6
+    # the paper's four-leg CPG (76 populations, 8 feedback pathways): the network closest in size
+    # to ANNarchy's 80-neuron figure
+    habu = nd.compile_network(nd.load_network(ROOT / "networks" / "habu2019_cat.yaml"))
+    nd.simulate(habu, duration="10 ms", method="exp_euler", substeps=1)
+    runs = []
+    for _ in range(9):
+        t0 = time.perf_counter()
+        nd.simulate(habu, duration="10 s", method="exp_euler", substeps=1)
+        runs.append(time.perf_counter() - t0)
+    rows["habu2019_cat_neurons"] = habu.n_neurons
+    rows["habu2019_cat_exp_euler_10s_wall_s_best"] = min(runs)
+    rows["habu2019_cat_exp_euler_10s_wall_s_median"] = float(np.median(runs))
     rows["mj_step_cheetah_us"] = _mj_baseline() * 1e6
     rows["annarchy_80_neurons_10s_s_reference"] = 0.056
     for k, v in rows.items():
