@@ -15,19 +15,23 @@ and the unfinished tasks re-run one by one, so only the task that kills its work
 
 from __future__ import annotations
 
+import abc
 import os
 from typing import Any, Callable, Sequence
 
 __all__ = ["Executor", "SerialExecutor", "ProcessExecutor", "DaskExecutor", "make_executor"]
 
 
-class Executor:
+class Executor(abc.ABC):
+    """Maps a function over argument tuples somewhere (here, a process pool, a Dask cluster)."""
+
     workers: int = 1
     description: str = "executor"
 
+    @abc.abstractmethod
     def map(self, fn: Callable, args: Sequence[tuple], on_done: Callable[[int], None] | None = None,
             on_error: Callable[[tuple, BaseException], Any] | None = None) -> list:  # pragma: no cover
-        raise NotImplementedError(f"{type(self).__name__} must implement this")  # abstract interface
+        """``[fn(*a) for a in args]``, in order; ``on_error(a, exc)`` gives a failed call's result."""
 
     def close(self) -> None:
         pass

@@ -29,6 +29,7 @@ GA (Habu et al. 2019, "Parameter tuning"; equations.md §7):
 
 from __future__ import annotations
 
+import abc
 import copy
 from typing import Optional
 
@@ -91,7 +92,7 @@ def initial_population(lo, hi, x0, n: int, rng: np.random.Generator, distributio
     return X
 
 
-class Optimizer:
+class Optimizer(abc.ABC):
     """ask/tell over a box ``[lo, hi]``; maximises."""
 
     name = "optimizer"
@@ -99,15 +100,17 @@ class Optimizer:
     best_x: Optional[np.ndarray]
     best_f: float
 
+    @abc.abstractmethod
     def ask(self) -> np.ndarray:  # pragma: no cover - interface
-        raise NotImplementedError(f"{type(self).__name__} must implement this")  # abstract interface
+        """The candidates of the current generation (rows), in the box."""
 
     def known(self) -> np.ndarray:
         """Fitness already known for the rows of :meth:`ask` (NaN where it must be evaluated)."""
         return np.full(len(self.ask()), np.nan)
 
+    @abc.abstractmethod
     def tell(self, X: np.ndarray, f: np.ndarray) -> None:  # pragma: no cover - interface
-        raise NotImplementedError(f"{type(self).__name__} must implement this")  # abstract interface
+        """Their fitnesses (NaN: failed); advances to the next generation."""
 
     def _track_best(self, X, f) -> None:
         f = np.asarray(f, float)
