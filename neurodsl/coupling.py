@@ -243,6 +243,7 @@ class ClosedLoop:
         self._buf[:] = 0.0
         self._k = 0
         self.cat.read_sensors(self._sens)
+        self._sens_fresh = getattr(self.cat, "time", None)
 
     def step(self, n: int = 1) -> None:
         """``n`` lock-step physics steps (sensors are read at the start of each)."""
@@ -256,8 +257,14 @@ class ClosedLoop:
         u = cat.muscles.u  # the muscle model's excitation buffer, filled in place
         read, cstep = cat.read_sensors, cat.step
         Y, h, nsub, m = self.Y, self.h, self.substeps, self.method
+        # the sensors were read at this very state (by run() or reset()) and nothing has moved since
+        fresh = self._sens_fresh is not None and self._sens_fresh == getattr(cat, "time", None)
+        self._sens_fresh = None
         for _ in range(n):
-            read(sens)
+            if fresh:
+                fresh = False
+            else:
+                read(sens)
             if couple(Y, self.t_ms, h, nsub, m, FB, IB, meta, tab_t, tab_v, ext, work, status, sens, cidx, scale, u):
                 self._raise_nonfinite()
             self.t_ms += self.dt_ms
@@ -277,8 +284,13 @@ class ClosedLoop:
         driven = mn >= 0
         L = self.max_delay + 1
         cols = np.arange(len(idx))
+        fresh = self._sens_fresh is not None and self._sens_fresh == getattr(cat, "time", None)
+        self._sens_fresh = None
         for _ in range(n):
-            cat.read_sensors(self._sens)
+            if fresh:
+                fresh = False
+            else:
+                cat.read_sensors(self._sens)
             self._buf[self._k % L] = self._sens[idx] * scale
             ext[0, : len(idx)] = self._buf[(self._k - self.delay) % L, cols]
             if adv(self.Y, self.t_ms, self.h, self.substeps, self.method, *args, ext, self.work, self.status):
@@ -307,6 +319,7 @@ class ClosedLoop:
         sens = np.zeros((nrec, self.cat.n_sensors), dtype=np.float32)
         ts = np.zeros(nrec)
         self.cat.read_sensors(self._sens)
+        self._sens_fresh = getattr(self.cat, "time", None)
         FB, IB, meta = self.cn.net_args[:3]
         self.cn.kernels.outputs_member(self.t_ms, self.Y[0], 0, FB, IB, meta, self.out)
         outs[0], sens[0], ts[0] = self.out[pop_idx], self._sens, self.t_ms / 1000.0
@@ -332,6 +345,7 @@ class ClosedLoop:
                     frame(self.cat.data)
                 if done % record_every == 0 and r < nrec:
                     self.cat.read_sensors(self._sens)
+                    self._sens_fresh = getattr(self.cat, "time", None)  # the next step uses this read-out
                     outs[r], sens[r], ts[r] = self.out[pop_idx], self._sens, self.t_ms / 1000.0
                     r += 1
                     if stop_on_fall and fall_height is not None and z_idx is not None and self._sens[z_idx] < fall_height:
