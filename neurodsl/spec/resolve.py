@@ -552,35 +552,28 @@ def load_network(path: str | Path, extra_models: Optional[dict] = None) -> Resol
                     sources, f"unknown model '{ps.model}'" + did_you_mean(ps.model, model_specs)))
             return
         ir = models[ps.model]
-        params: dict[str, Value] = {}
-        for pn, pv in ps.parameters.items():
-            pw = Where(w.file, w.path + ("parameters", pn))
-            if pn not in ir.param_defaults:
-                c.add(pw.diag(sources, f"model '{ps.model}' has no parameter '{pn}'"
-                              + did_you_mean(pn, ir.params), key=True))
-                continue
-            v = _parse_value(pv, pw, sources, c, var_names, scope, what=f"parameter '{pn}'")
-            if v is None:
-                continue
-            if v.dim is not None and v.dim != ir.param_dims[pn]:
-                c.add(pw.diag(sources, f"parameter '{pn}' of model '{ps.model}' is a "
-                              f"{dim_name(ir.param_dims[pn])}, got a {dim_name(v.dim)}"))
-                continue
-            params[pn] = v
-        init: dict[str, Value] = {}
-        for sn, sv in ps.init.items():
-            sw = Where(w.file, w.path + ("init", sn))
-            if sn not in ir.state_init:
-                c.add(sw.diag(sources, f"model '{ps.model}' has no state variable '{sn}'"
-                              + did_you_mean(sn, ir.state), key=True))
-                continue
-            v = _parse_value(sv, sw, sources, c, var_names, scope, what=f"initial value of '{sn}'")
-            if v is None:
-                continue
-            if v.dim is not None and v.dim != ir.state_dims[sn]:
-                c.add(sw.diag(sources, f"state '{sn}' is a {dim_name(ir.state_dims[sn])}, got a {dim_name(v.dim)}"))
-                continue
-            init[sn] = v
+        def overrides(section: str, given: dict, dims: dict, noun: str, label, subject) -> dict[str, Value]:
+            """Checked parameter or initial-state overrides: known name, parseable value, right dimension."""
+            out: dict[str, Value] = {}
+            for key, raw in given.items():
+                kw = Where(w.file, w.path + (section, key))
+                if key not in dims:
+                    c.add(kw.diag(sources, f"model '{ps.model}' has no {noun} '{key}'"
+                                  + did_you_mean(key, dims), key=True))
+                    continue
+                v = _parse_value(raw, kw, sources, c, var_names, scope, what=label(key))
+                if v is None:
+                    continue
+                if v.dim is not None and v.dim != dims[key]:
+                    c.add(kw.diag(sources, f"{subject(key)} is a {dim_name(dims[key])}, got a {dim_name(v.dim)}"))
+                    continue
+                out[key] = v
+            return out
+
+        params = overrides("parameters", ps.parameters, ir.param_dims, "parameter", lambda k: f"parameter '{k}'",
+                           lambda k: f"parameter '{k}' of model '{ps.model}'")
+        init = overrides("init", ps.init, ir.state_dims, "state variable", lambda k: f"initial value of '{k}'",
+                         lambda k: f"state '{k}'")
         populations[name] = Population(name, ps.model, params, init, ps.role, inst, w, ps.description)
 
     def add_synapse(s: SynapseSpec, w: Where, resolve_name, scope, inst):
