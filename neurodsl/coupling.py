@@ -257,19 +257,23 @@ class ClosedLoop:
         u = cat.muscles.u  # the muscle model's excitation buffer, filled in place
         read, cstep = cat.read_sensors, cat.step
         Y, h, nsub, m = self.Y, self.h, self.substeps, self.method
-        # the sensors were read at this very state (by run() or reset()) and nothing has moved since
-        fresh = self._sens_fresh is not None and self._sens_fresh == getattr(cat, "time", None)
-        self._sens_fresh = None
+        fresh = self._take_fresh()
         for _ in range(n):
-            if fresh:
-                fresh = False
-            else:
+            if not fresh:
                 read(sens)
+            fresh = False
             if couple(Y, self.t_ms, h, nsub, m, FB, IB, meta, tab_t, tab_v, ext, work, status, sens, cidx, scale, u):
                 self._raise_nonfinite()
             self.t_ms += self.dt_ms
             cstep()
         self._k += n
+
+    def _take_fresh(self) -> bool:
+        """True (once) when the sensors were read at this very state by run() or reset() and the
+        plant has not moved since, so the next step need not read them again."""
+        fresh = self._sens_fresh is not None and self._sens_fresh == getattr(self.cat, "time", None)
+        self._sens_fresh = None
+        return fresh
 
     def _raise_nonfinite(self) -> None:
         i = int(self.status[0])
@@ -284,13 +288,11 @@ class ClosedLoop:
         driven = mn >= 0
         L = self.max_delay + 1
         cols = np.arange(len(idx))
-        fresh = self._sens_fresh is not None and self._sens_fresh == getattr(cat, "time", None)
-        self._sens_fresh = None
+        fresh = self._take_fresh()
         for _ in range(n):
-            if fresh:
-                fresh = False
-            else:
+            if not fresh:
                 cat.read_sensors(self._sens)
+            fresh = False
             self._buf[self._k % L] = self._sens[idx] * scale
             ext[0, : len(idx)] = self._buf[(self._k - self.delay) % L, cols]
             if adv(self.Y, self.t_ms, self.h, self.substeps, self.method, *args, ext, self.work, self.status):
