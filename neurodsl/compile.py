@@ -356,10 +356,10 @@ def compile_network(net: ResolvedNetwork, variables: Mapping[str, float] | Seque
             if kind in channels:
                 chans[inp] = channels.index(kind)
         group_specs.append((g.ir, chans))
-    src = generate_module(group_specs, transforms)
+    layout = tuple(int(x) for g in groups for x in (len(g.pops), g.nstart, g.soff, g.poff))
+    src = generate_module(group_specs, transforms, layout)
     kernels = load_kernels(src)
 
-    layout = tuple(int(x) for g in groups for x in (len(g.pops), g.nstart, g.soff, g.poff))
     i64 = lambda v: np.array(v, dtype=np.int64)  # noqa: E731
     arrays = dict(
         syn_src=syn_src, syn_tgt=syn_tgt, syn_ch=syn_ch, tab_t=tab_t, tab_n=tab_n,

@@ -77,11 +77,16 @@ class ClosedLoop:
     ``ClosedLoop(network, task="suspended", body=None, method=None, substeps=None, variables=None,
     **task_params)``; method and substeps default to the spec's ``simulation`` section.  ``network`` is a path, a :class:`ResolvedNetwork` or a
     :class:`CompiledNetwork`; ``body`` a body spec path (default ``bodies/cat.yaml``).
+
+    ``compiled``: run the physics steps of the cat in one compiled function
+    (:mod:`neurodsl.lockstep`; the same trajectory, 2-3x faster).  ``None`` (default): whenever
+    possible, i.e. for the cat (:class:`~neurodsl.body.fastloop.FastCat`) with numba and a loadable
+    ``libmujoco``; ``False``: the step-by-step Python path; ``True``: required (error if impossible).
     """
 
     def __init__(self, network: Any, task: str = "suspended", body: Any = None, method: str | None = None,
                  substeps: int | None = None, variables: Mapping[str, float] | None = None, neural_dt_ms: float | None = None,
-                 **task_params):
+                 compiled: bool | None = None, **task_params):
         from .body.fastloop import FastCat
 
         if isinstance(network, CompiledNetwork):
@@ -173,7 +178,32 @@ class ClosedLoop:
         self.status = np.full(1, -1, dtype=np.int64)
         self.out = self.work[: self.cn.n_neurons]  # a view: the kernels leave the outputs at the start of the work buffer
         self.u = np.zeros(len(muscles))
+        self._lock = self._load_lockstep(compiled)
+        self._info = np.zeros(2, dtype=np.int64)
+        self._finfo = np.zeros(2)
         self.reset()
+
+    def _load_lockstep(self, compiled: bool | None):
+        from . import lockstep
+        from .body.fastloop import FastCat
+
+        if compiled is False:
+            return None
+        why = None
+        if not isinstance(self.cat, FastCat):
+            why = f"the plant is a {type(self.cat).__name__}, not the cat (FastCat)"
+        elif not lockstep.available():
+            why = "numba or a loadable libmujoco is missing"
+        if why is not None:
+            if compiled:
+                raise SpecError(f"the compiled closed loop is not available: {why}")
+            return None
+        return lockstep.load_lockstep(self.cn.kernels)
+
+    @property
+    def compiled(self) -> bool:
+        """True when physics steps run in one compiled function (:mod:`neurodsl.lockstep`)."""
+        return self._lock is not None
 
     # ------------------------------------------------------------------------------ parameters
     _ROWS = {"F_max": 0, "k_stiff": 2, "l_eq": 3, "lambda": 4}
@@ -247,6 +277,8 @@ class ClosedLoop:
 
     def step(self, n: int = 1) -> None:
         """``n`` lock-step physics steps (sensors are read at the start of each)."""
+        if self._lock is not None:
+            return self._step_compiled(n)
         cat, cn = self.cat, self.cn
         if self.max_delay > 0:
             return self._step_delayed(n)
@@ -267,6 +299,29 @@ class ClosedLoop:
             self.t_ms += self.dt_ms
             cstep()
         self._k += n
+
+    def _step_compiled(self, n: int) -> None:
+        """:meth:`step` in one compiled call (same order of operations, same trajectory)."""
+        cat = self.cat
+        core, d, mus = cat.core, cat.data, cat.muscles
+        FB, IB, meta, tab_t, tab_v = self.cn.net_args
+        rt = core.release_time
+        done = self._lock(
+            int(n), self._take_fresh(), self.Y, self.t_ms, self.dt_ms, self.h, self.substeps, self.method,
+            FB, IB, meta, tab_t, tab_v, self.ext, self.work, self.status, self._sens, self._cidx, self.scale,
+            mus.u, self._buf, self.delay, self._k, self.out, self.mn_index, *core.kernel_args(d),
+            mus.act, mus.P, mus.C, mus.alpha_up, mus.alpha_down, mus.force, core._warnings, core._warn_total,
+            d.eq_active, core._eq_hold, int(core._released), math.inf if rt is None else float(rt),
+            d.time, cat.dt, self._info, self._finfo)
+        self.t_ms = float(self._finfo[1])
+        self._k += int(done)
+        core._released = bool(self._info[1])
+        status = int(self._info[0])
+        if status == 1:
+            self._raise_nonfinite()
+        if status == 2:
+            core._fsum = float(self._finfo[0])
+            core.check(d, d.time - cat.dt)
 
     def _take_fresh(self) -> bool:
         """True (once) when the sensors were read at this very state by run() or reset() and the

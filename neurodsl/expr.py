@@ -637,7 +637,9 @@ def _emit(e: Expr, sym: Callable[[str], str], call: Callable[[str, list], str], 
 
 def _py_call(fn: str, args: list[str]) -> str:
     """Scalar Python (numba nopython) spelling of a whitelisted function."""
-    if fn in ("exp", "log", "log10", "sqrt", "tanh", "cosh", "sinh", "sin", "cos", "tan", "floor", "ceil"):
+    if fn in ("exp", "cosh", "sinh"):  # inlined arithmetic from neurodsl.fastmath (no libm call)
+        return f"f{fn}({args[0]})"
+    if fn in ("log", "log10", "sqrt", "tanh", "sin", "cos", "tan", "floor", "ceil"):
         return f"math.{fn}({args[0]})"
     if fn == "abs":
         return f"abs({args[0]})"
@@ -646,7 +648,7 @@ def _py_call(fn: str, args: list[str]) -> str:
     if fn == "heaviside":
         return f"(1.0 if ({args[0]}) >= 0.0 else 0.0)"
     if fn == "sigmoid":
-        return f"(1.0 / (1.0 + math.exp(-({args[0]}))))"
+        return f"(1.0 / (1.0 + fexp(-({args[0]}))))"
     if fn in ("min", "max"):
         return f"{fn}({', '.join(args)})"
     if fn == "clip":
@@ -662,7 +664,8 @@ def to_source(e: Expr, sym: Callable[[str], str]) -> str:
     """Scalar Python source for ``e``; ``sym`` maps each symbol to the compiler's identifier.
 
     Identifiers returned by ``sym`` must be compiler-generated (checked here), so the output is
-    made only of literals, those identifiers, operators and ``math`` functions.
+    made only of literals, those identifiers, operators, ``math`` functions and the inlinable
+    ``fexp``/``fcosh``/``fsinh`` of :mod:`neurodsl.fastmath`.
     """
 
     def checked(name: str) -> str:

@@ -276,12 +276,16 @@ def test_to_source_refuses_unsafe_identifiers():
         to_source(e, lambda s: "os.system('x')")
 
 
-def test_generated_source_uses_only_math_functions():
-    e = parse_expr("exp(x) + heaviside(x) * clip(x, 0, 1) + sigmoid(x) + where(x > 0, x, -x) + pow(x, 2) + sign(x)")
+def test_generated_source_uses_only_whitelisted_functions():
+    from neurodsl.fastmath import fcosh, fexp, fsinh
+
+    e = parse_expr("exp(x) + heaviside(x) * clip(x, 0, 1) + sigmoid(x) + where(x > 0, x, -x) + pow(x, 2) + sign(x)"
+                   " + cosh(x) + sinh(x) + tanh(x) + log(x)")
     src = to_source(e, lambda s: "y0")
     for tok in ("eval", "exec", "import", "__", "lambda", "getattr"):
         assert tok not in src
-    env = {"math": math, "y0": 0.3, "_sign": lambda v: float(np.sign(v))}
+    env = {"math": math, "y0": 0.3, "_sign": lambda v: float(np.sign(v)), "fexp": fexp, "fcosh": fcosh,
+           "fsinh": fsinh}
     compiled = compile(src, "<expr>", "eval")
     value = builtins.eval(compiled, {"__builtins__": {"min": min, "max": max, "abs": abs}}, env)
     assert value == pytest.approx(float(evaluate(e, {"x": 0.3})))

@@ -143,6 +143,18 @@ class CatCore:
                        data.ctrl[a0:a0 + nm], self.model.actuator_biasprm)
         self._data = data
         self._warnings = data.warning.number
+        tl, tv, ctrl, bias = self._views
+        self._kernel_args = (self.model._address, data._address, data.sensordata, self.sensor_adr,
+                             self.nj, self.nm, self.nf, self._inv_L, tl, tv, ctrl, bias, self.act0)
+
+    def kernel_args(self, data: mujoco.MjData) -> tuple:
+        """What a compiled loop needs to do :meth:`pre_step`, ``mj_step2``, ``mj_step1`` and
+        :meth:`read_sensors` itself (see :mod:`neurodsl.lockstep`): the model and data addresses,
+        live views of ``sensordata``, tendon lengths/velocities, controls and actuator bias, and
+        the sensor layout.  Valid while ``data`` is the bound one."""
+        if data is not self._data:
+            self._bind(data)
+        return self._kernel_args
 
     def reset(self, data: mujoco.MjData, activation: float = 0.0) -> None:
         """After the state is set: muscle state, release event, forward kinematics."""
