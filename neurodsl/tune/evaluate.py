@@ -167,8 +167,8 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
     z_ref = None
     # mode from_start with no other term: once a window is too slow the fitness is settled
     loco = fit.locomotion_time
-    only_loco = loco is not None and all(getattr(fit, k) is None for k in ("survival", "target_speed", "roll",
-                                                                         "cost_of_transport", "period"))
+    only_loco = loco is not None and all(getattr(fit, k) is None for k in ("survival", "target_speed", "distance",
+                                                                         "roll", "cost_of_transport", "period"))
     stop_slow = early_stop and only_loco and loco.mode == "from_start"
     if stop_slow:
         dt_rec = every * loop.dt_ms / 1000.0

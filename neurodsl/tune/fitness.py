@@ -99,6 +99,7 @@ def loop_terms(t, x, z, roll, pitch, fitness, task, power=None, mass: float = 6.
     else:
         v_mean, dist = 0.0, 0.0
     terms["speed_mps"] = v_mean
+    terms["distance_m"] = dist
     if fitness.target_speed is not None:
         terms["target_speed"] = abs(v_mean - fitness.target_speed.target)
     if fitness.roll is not None:
@@ -130,6 +131,8 @@ def combine(terms: dict, fitness) -> float:
         f += fitness.survival.weight * (terms["t_end_s"] - terms.get("t_start_s", 0.0))
     if fitness.target_speed is not None:
         f -= fitness.target_speed.weight * terms["target_speed"]
+    if fitness.distance is not None:
+        f += fitness.distance.weight * terms["distance_m"]
     if fitness.roll is not None:
         f -= fitness.roll.weight * terms["roll"]
     if fitness.cost_of_transport is not None:

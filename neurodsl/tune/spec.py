@@ -144,6 +144,10 @@ class TargetSpeedTerm(_Strict):
     target: Speed
 
 
+class DistanceTerm(_Strict):
+    weight: float = Field(1.0, ge=0)
+
+
 class RollTerm(_Strict):
     weight: float = Field(1.0, ge=0)
 
@@ -163,6 +167,7 @@ class FitnessSpec(_Strict):
     locomotion_time: Optional[LocomotionTerm] = None
     survival: Optional[SurvivalTerm] = None
     target_speed: Optional[TargetSpeedTerm] = None
+    distance: Optional[DistanceTerm] = None
     roll: Optional[RollTerm] = None
     cost_of_transport: Optional[CotTerm] = None
     period: Optional[PeriodTerm] = None

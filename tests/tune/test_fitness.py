@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from neurodsl.tune.fitness import combine, fall_time, locomotion_time, loop_terms
-from neurodsl.tune.spec import FitnessSpec, LocomotionTerm, RollTerm, SurvivalTerm, TargetSpeedTerm, TaskSpec
+from neurodsl.tune.spec import (DistanceTerm, FitnessSpec, LocomotionTerm, RollTerm, SurvivalTerm, TargetSpeedTerm,
+                                TaskSpec)
 
 
 def _walk(segments, dt=0.01):
@@ -69,6 +70,28 @@ def test_weighted_terms():
     assert terms["fall_time_s"] == pytest.approx(4.01)
     assert terms["locomotion_time"] == pytest.approx(3.51, abs=0.02)
     assert combine(terms, fit) == pytest.approx(3.51 + 0.5 * 4.01 - 2.0 * 0.2 - 3.0 * 0.1, abs=0.02)
+
+
+def test_distance_term_survive_first_then_go():
+    """distance + survival: standing 10 s < walking 10 s; walking then falling < walking throughout."""
+    fit = FitnessSpec(distance=DistanceTerm(weight=0.5), survival=SurvivalTerm(weight=0.1))
+
+    def score(segments, fall_at=None):
+        t, x = _walk(segments)
+        z = np.full_like(t, 0.3)
+        if fall_at is not None:
+            z[t > fall_at] = 0.05
+        terms = loop_terms(t, x, z, np.zeros_like(t), np.zeros_like(t), fit, TaskSpec())
+        return terms, combine(terms, fit)
+
+    terms, walk = score([(10.0, 0.4)])
+    assert terms["distance_m"] == pytest.approx(0.4 * 9.5)  # from settle (0.5 s) to the end
+    assert walk == pytest.approx(0.1 * 10.0 + 0.5 * 3.8)
+    _, stand = score([(10.0, 0.0)])
+    assert stand == pytest.approx(1.0)
+    terms, short = score([(10.0, 0.4)], fall_at=4.0)
+    assert terms["distance_m"] == pytest.approx(0.4 * 3.51, abs=0.01)  # the fall ends the distance
+    assert stand < short < walk
 
 
 @pytest.mark.slow
