@@ -179,7 +179,7 @@ class ClosedLoop:
         self.out = self.work[: self.cn.n_neurons]  # a view: the kernels leave the outputs at the start of the work buffer
         self.u = np.zeros(len(muscles))
         self._lock = self._load_lockstep(compiled)
-        self._info = np.zeros(2, dtype=np.int64)
+        self._info = np.zeros(4, dtype=np.int64)  # status, released, sensors fresh, rows recorded
         self._finfo = np.zeros(2)
         self.reset()
 
@@ -278,7 +278,8 @@ class ClosedLoop:
     def step(self, n: int = 1) -> None:
         """``n`` lock-step physics steps (sensors are read at the start of each)."""
         if self._lock is not None:
-            return self._step_compiled(n)
+            self._step_compiled(n)
+            return
         cat, cn = self.cat, self.cn
         if self.max_delay > 0:
             return self._step_delayed(n)
@@ -300,28 +301,41 @@ class ClosedLoop:
             cstep()
         self._k += n
 
-    def _step_compiled(self, n: int) -> None:
-        """:meth:`step` in one compiled call (same order of operations, same trajectory)."""
+    _NO_REC = (np.zeros(0, dtype=np.int64), np.zeros((0, 0), dtype=np.float32), np.zeros((0, 0), dtype=np.float32),
+               np.zeros(0))
+
+    def _step_compiled(self, n: int, rec: tuple | None = None) -> tuple[int, int, bool]:
+        """:meth:`step` in one compiled call (same order of operations, same trajectory).
+
+        ``rec``: (record_every, steps done in this run, rows written, pop_idx, outputs, sensors, t,
+        z_idx, fall_height) to record inside the loop, as :meth:`run` does.  Returns (steps done,
+        rows written, fallen)."""
         cat = self.cat
         core, d, mus = cat.core, cat.data, cat.muscles
         FB, IB, meta, tab_t, tab_v = self.cn.net_args
         rt = core.release_time
+        if rec is None:
+            rec = (0, 0, 0, *self._NO_REC, -1, 0.0)
+        info = self._info
         done = self._lock(
             int(n), self._take_fresh(), self.Y, self.t_ms, self.dt_ms, self.h, self.substeps, self.method,
             FB, IB, meta, tab_t, tab_v, self.ext, self.work, self.status, self._sens, self._cidx, self.scale,
             mus.u, self._buf, self.delay, self._k, self.out, self.mn_index, *core.kernel_args(d),
             mus.act, mus.P, mus.C, mus.alpha_up, mus.alpha_down, mus.force, core._warnings, core._warn_total,
             d.eq_active, core._eq_hold, int(core._released), math.inf if rt is None else float(rt),
-            d.time, cat.dt, self._info, self._finfo)
+            d.time, cat.dt, *rec, info, self._finfo)
         self.t_ms = float(self._finfo[1])
         self._k += int(done)
-        core._released = bool(self._info[1])
-        status = int(self._info[0])
+        core._released = bool(info[1])
+        if info[2]:
+            self._sens_fresh = cat.time  # the next step uses this read-out
+        status = int(info[0])
         if status == 1:
             self._raise_nonfinite()
         if status == 2:
             core._fsum = float(self._finfo[0])
             core.check(d, d.time - cat.dt)
+        return int(done), int(info[3]), status == 3
 
     def _take_fresh(self) -> bool:
         """True (once) when the sensors were read at this very state by run() or reset() and the
@@ -394,7 +408,20 @@ class ClosedLoop:
         fallen = False
         try:
             done = 0
-            while done < nsteps:
+            if self._lock is not None:  # record inside the compiled loop, in chunks (progress, frames)
+                chunk = frame_every if frame is not None else max(record_every, 200 // record_every * record_every)
+                zi = z_idx if (stop_on_fall and fall_height is not None and z_idx is not None) else -1
+                fh = float(fall_height) if zi >= 0 else 0.0
+                while done < nsteps and not fallen:
+                    k = min(chunk, nsteps - done)
+                    n_done, r, fallen = self._step_compiled(
+                        k, (record_every, done, r, pop_idx, outs, sens, ts, zi, fh))
+                    done += n_done
+                    if frame is not None and done % frame_every == 0 and not fallen:
+                        frame(self.cat.data)
+                    if bar is not None:
+                        bar.update(task_id, completed=done, t=self.t_ms / 1000.0)
+            while done < nsteps and self._lock is None:
                 k = min(record_every, nsteps - done)
                 self.step(k)
                 done += k

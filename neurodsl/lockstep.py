@@ -46,19 +46,32 @@ def lockstep(n, fresh, Y, t_ms, dt_ms, h, nsub, method, FB, IB, meta, tab_t, tab
              sens, cidx, scale, u, rbuf, delay, k0, out, mn,
              m_adr, d_adr, sd, sadr, nj, nm, nf, inv_L, tl, tv, ctrl, bias, act0,
              act, P, C, alpha_up, alpha_down, force, warn, warn_total, eq_active, eq_hold,
-             released, release_time, t_phys, dt_s, info, finfo):
-    """n physics steps; returns the number done.  info: [status, released]; finfo: [force sum, t_ms]."""
+             released, release_time, t_phys, dt_s,
+             rec_every, s0, r0, pop_idx, rec_out, rec_sens, rec_t, z_idx, fall_height, info, finfo):
+    """n physics steps; returns the number done.
+
+    Recording (rec_every > 0): after every step that completes a multiple of rec_every steps of
+    the run (s0 steps were done before this call), the sensors are read (and reused by the next
+    step), and outputs[pop_idx], sensors and t (s) go to row r of rec_out, rec_sens, rec_t
+    (r0 rows were written before).  A fall stops the run: sensor z_idx below fall_height at a
+    recorded step (z_idx < 0: never).
+    info: [status (0 ok, 1 network, 2 body, 3 fall), released, sensors fresh, rows written];
+    finfo: [force sum, t_ms]."""
     ns = scale.shape[0]
     L = rbuf.shape[0]
+    r = r0
     info[0] = 0
+    info[2] = 0
     for j in range(n):
-        if j > 0 or not fresh:
+        if not fresh:
             fill_sensors(sd, sadr, nj, nm, nf, inv_L, force, act, sens)
+        fresh = False
         if L == 1:
             if couple_step(Y, t_ms, h, nsub, method, FB, IB, meta, tab_t, tab_v, ext, WK, status,
                            sens, cidx, scale, u):
                 info[0] = 1
                 info[1] = released
+                info[3] = r
                 finfo[1] = t_ms
                 return j
         else:  # per-sensor delays: a ring buffer of whole physics steps
@@ -70,6 +83,7 @@ def lockstep(n, fresh, Y, t_ms, dt_ms, h, nsub, method, FB, IB, meta, tab_t, tab
             if advance(Y, t_ms, h, nsub, method, FB, IB, meta, tab_t, tab_v, ext, WK, status):
                 info[0] = 1
                 info[1] = released
+                info[3] = r
                 finfo[1] = t_ms
                 return j
             outputs_member(t_ms + dt_ms, Y[0], 0, FB, IB, meta, out)
@@ -90,10 +104,29 @@ def lockstep(n, fresh, Y, t_ms, dt_ms, h, nsub, method, FB, IB, meta, tab_t, tab
         if total != warn_total or not math.isfinite(fsum):
             info[0] = 2
             info[1] = released
+            info[3] = r
             finfo[0] = fsum
             finfo[1] = t_ms
             return j + 1
+        if rec_every > 0 and (s0 + j + 1) % rec_every == 0 and r < rec_t.shape[0]:
+            fill_sensors(sd, sadr, nj, nm, nf, inv_L, force, act, sens)
+            fresh = True
+            for q in range(pop_idx.shape[0]):
+                rec_out[r, q] = out[pop_idx[q]]
+            for q in range(sens.shape[0]):
+                rec_sens[r, q] = sens[q]
+            rec_t[r] = t_ms / 1000.0
+            r += 1
+            if z_idx >= 0 and sens[z_idx] < fall_height:
+                info[0] = 3
+                info[1] = released
+                info[2] = 1
+                info[3] = r
+                finfo[1] = t_ms
+                return j + 1
     info[1] = released
+    info[2] = 1 if fresh else 0
+    info[3] = r
     finfo[0] = 0.0
     finfo[1] = t_ms
     return n

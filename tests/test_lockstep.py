@@ -128,3 +128,20 @@ def test_required_but_impossible_is_a_spec_error():
     with pytest.raises(SpecError, match="not the cat"):
         ClosedLoop(ROOT / "networks" / "markin2010_limb.yaml", body=MarkinLimb(), compiled=True)
     assert not ClosedLoop(ROOT / "networks" / "markin2010_limb.yaml", body=MarkinLimb()).compiled
+
+
+def test_stop_on_fall_and_frames_the_same(cn):
+    """run() with a fall stop and a frame callback: same rows, same stop, same frames."""
+    a, b = _pair(cn, task="flat")
+    got = []
+    for loop in (a, b):
+        loop.reset()
+        z0 = loop.cat.read_sensors()[loop.cat.sensor_names.index("torso.z")]
+        frames = []
+        r = loop.run(3.0, record_every=4, stop_on_fall=True, fall_height=0.97 * z0,
+                     frame=lambda d: frames.append(d.qpos.copy()), frame_every=50)
+        got.append((r.t, r.sensors, r.outputs, r.meta["stopped_on_fall"], np.array(frames)))
+    for x, y in zip(*got):
+        assert np.array_equal(x, y)
+    assert got[0][3] and got[0][0][-1] < 3.0  # it did stop early
+    assert len(got[0][4]) == int(got[0][0][-1] * 1000) // 50
