@@ -184,7 +184,10 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
         r += 1
         if task.stop_on_fall and z_ref is not None and r % check_every == 0:
             row = buf[r - 1]
-            if (row[1] < task.fall_height_fraction * z_ref or abs(row[2]) > task.fall_angle
+            floor = task.fall_height_fraction * z_ref
+            if task.fall_height is not None:
+                floor = max(floor, task.fall_height)
+            if (row[1] < floor or abs(row[2]) > task.fall_angle
                     or abs(row[3]) > task.fall_angle):
                 break
         if stop_slow and r % check_every == 0 and r - 1 - lag >= 0 and ts[r - 1] >= loco.settle + loco.window - 1e-9:

@@ -13,7 +13,8 @@ with every weight ≥ 0 and only the terms the tuning spec names:
   ``t_b − t_a + window``.  ``mode: longest`` takes the longest such stretch before the fall (or the end);
   ``mode: from_start`` only the one starting with the first window considered (the paper's counter
   that stops when the cat slows down).  A fall ends locomotion: the torso below
-  ``fall_height_fraction`` of its height at 0.5 s, or |roll| or |pitch| above ``fall_angle``.
+  ``fall_height_fraction`` of its height at 0.5 s (or below ``fall_height``, m), or |roll| or |pitch|
+  above ``fall_angle``.
 * **survival** ``t_up`` (s): the time until the fall (or the whole run) — a signal while every
   candidate still falls before it could walk (then ``t`` = 0 for all and roulette is uniform).
 * **target_speed** ``|v̄ − v*|`` (m/s), ``v̄`` = mean forward speed from ``settle`` to the fall/end.
@@ -33,13 +34,16 @@ __all__ = ["fall_time", "locomotion_time", "loop_terms", "combine", "period_erro
 G = 9.81
 
 
-def fall_time(t, z, roll, pitch, height_fraction: float = 0.6, angle: float = np.radians(45.0)) -> float | None:
-    """First time the torso is below ``height_fraction`` × its height at 0.5 s, or |roll|/|pitch| > angle."""
+def fall_time(t, z, roll, pitch, height_fraction: float = 0.6, angle: float = np.radians(45.0),
+              min_height: float | None = None) -> float | None:
+    """First time the torso is below ``height_fraction`` × its height at 0.5 s (or below
+    ``min_height``, m, when given), or |roll|/|pitch| > angle."""
     t = np.asarray(t, float)
     if t.size == 0:
         return None
     k0 = min(len(t) - 1, int(np.searchsorted(t, t[0] + 0.5)))
-    bad = (np.asarray(z) < height_fraction * z[k0]) | (np.abs(roll) > angle) | (np.abs(pitch) > angle)
+    floor = height_fraction * z[k0] if min_height is None else max(height_fraction * z[k0], min_height)
+    bad = (np.asarray(z) < floor) | (np.abs(roll) > angle) | (np.abs(pitch) > angle)
     bad[:k0] = False
     if bad.any():
         return float(t[int(np.argmax(bad))])
@@ -84,7 +88,7 @@ def locomotion_time(t, x, t_end: float, min_speed: float = 0.05, window: float =
 
 def loop_terms(t, x, z, roll, pitch, fitness, task, power=None, mass: float = 6.0) -> dict:
     """Every fitness term of a closed-loop run (raw values, before weights)."""
-    ft = fall_time(t, z, roll, pitch, task.fall_height_fraction, task.fall_angle)
+    ft = fall_time(t, z, roll, pitch, task.fall_height_fraction, task.fall_angle, task.fall_height)
     t_end = ft if ft is not None else float(t[-1])
     terms: dict = {"fall_time_s": ft, "t_end_s": t_end, "t_start_s": float(t[0])}
     loco = fitness.locomotion_time

@@ -73,6 +73,7 @@ Speed = Annotated[float, _conv(LENGTH / TIME, 1e3, "a speed")]
 Angle = Annotated[float, _conv(ANGLE, 1.0, "an angle")]
 MilliVolt = Annotated[float, _conv(VOLTAGE, 1.0, "a voltage")]
 Fraction = Annotated[float, _conv(DIMENSIONLESS, 1.0, "a fraction")]
+Meters = Annotated[float, _conv(LENGTH, 1.0, "a length")]
 
 
 class _Strict(BaseModel):
@@ -114,6 +115,7 @@ class TaskSpec(_Strict):
     duration: Seconds = Field(10.0, gt=0)
     record_every: int = Field(10, ge=1, description="physics steps between samples of the traces")
     fall_height_fraction: float = Field(0.6, gt=0, lt=1)
+    fall_height: Optional[Meters] = Field(None, gt=0, description="absolute torso height (m) below which the cat has fallen")
     fall_angle: Angle = Field(math.radians(45.0), gt=0)
     stop_on_fall: bool = True
     method: Optional[str] = Field(None, description="neural integrator (default: the network spec's)")

@@ -52,6 +52,10 @@ def test_fall_detection():
     r2 = roll.copy()
     r2[t > 2.0] = np.radians(60)
     assert fall_time(t, z, r2, roll) == pytest.approx(2.01)
+    # an absolute floor catches a cat that sank before 0.5 s (its reference height is already low)
+    z3 = np.full_like(t, 0.15)
+    assert fall_time(t, z3, roll, roll) is None
+    assert fall_time(t, z3, roll, roll, min_height=0.2) == pytest.approx(0.5)
 
 
 def test_weighted_terms():
