@@ -49,7 +49,7 @@ torso:
 
 legs:
   fore:
-    attach: [0.15, 0.055, 0.0113]      # scapula rotation centre (dorsal border), torso frame
+    attach: [0.15, 0.09, 0.0113]       # scapula rotation centre (dorsal border), torso frame; y: see docs/body.md, "Track width"
     segments:
       - {name: scapula, joint: scapula, length: 57.7 mm, mass: 0.1183 kg, radius: 9 mm,
          pitch: 40 deg, range: [-25 deg, 35 deg], extension_sign: 1}
@@ -93,7 +93,7 @@ legs:
          F_max: 182 N, L_opt: 107.0 mm, k_stiff: 0.2, l_eq: 0.90}
 
   hind:
-    attach: [-0.15, 0.05, 0.0]         # hip joint, torso frame
+    attach: [-0.15, 0.09, 0.0]         # hip joint, torso frame; y: see docs/body.md, "Track width"
     segments:
       - {name: thigh, joint: hip, length: 96.9 mm, mass: 0.2775 kg, radius: 11 mm,
          pitch: 30 deg, range: [-30 deg, 40 deg], extension_sign: 1}
