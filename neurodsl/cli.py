@@ -117,8 +117,11 @@ def info(spec: Path, as_json: bool = typer.Option(False, "--json", help="machine
     con.print(f"free parameters (named variables): {c['total']['free_parameters']}; models: {', '.join(data['models'])}")
 
 
-def _parse_sets(sets: Optional[List[str]]) -> dict:
-    out = {}
+def _parse_sets(sets: Optional[List[str]], variables_file: Optional[Path] = None) -> dict:
+    """Values from ``--variables FILE`` (if given), then ``--set NAME=VALUE`` on top."""
+    from .varfile import load_variables
+
+    out = load_variables(variables_file) if variables_file is not None else {}
     for s in sets or []:
         if "=" not in s:
             raise SpecError(f"--set expects NAME=VALUE, got '{s}'")
@@ -138,11 +141,12 @@ def simulate(spec: Path,
              method: str = typer.Option(None, help="rk4, exp_euler, exp_midpoint, euler or solve_ivp:LSODA|RK45|..."),
              substeps: int = typer.Option(None, help="integrator steps per macro step"),
              seed: int = typer.Option(None, help="random seed recorded with the run"),
-             set_: Optional[List[str]] = typer.Option(None, "--set", help="override a named variable: NAME=VALUE")) -> None:
+             set_: Optional[List[str]] = typer.Option(None, "--set", help="override a named variable: NAME=VALUE"),
+             variables_file: Path = typer.Option(None, "--variables", help="variable file (YAML name: value, or a tuning run's best.yaml)")) -> None:
     """Simulate a network standalone; write traces.npz and run.json (spec, seed, versions)."""
     from .simulate import simulate as run
 
-    variables = _parse_sets(set_)
+    variables = _parse_sets(set_, variables_file)
     try:
         res = run(spec, duration=None if duration is None else duration * 1000.0, dt=dt, method=method,
                   substeps=substeps, variables=variables or None, seed=seed)
@@ -176,6 +180,7 @@ def run(spec: Path,
         substeps: int = typer.Option(None, help="neural steps per physics step (default: the spec's)"),
         neural_dt: float = typer.Option(None, help="neural step in ms (must divide the physics step)"),
         set_: Optional[List[str]] = typer.Option(None, "--set", help="override a named variable: NAME=VALUE"),
+        variables_file: Path = typer.Option(None, "--variables", help="variable file (YAML name: value, or a tuning run's best.yaml)"),
         seed: int = typer.Option(0, help="seed for perturbations"),
         noise: float = typer.Option(0.0, help="std of initial joint-angle perturbation (rad)"),
         neural_noise: float = typer.Option(0.0, help="std of initial membrane-potential perturbation (mV)"),
@@ -187,8 +192,11 @@ def run(spec: Path,
     from .coupling import ClosedLoop
 
     task = task.replace("-", "_")
-    loop = ClosedLoop(spec, task=task, method=method, substeps=substeps, neural_dt_ms=neural_dt,
-                      variables=_parse_sets(set_) or None, **_parse_opts(opt))
+    try:
+        loop = ClosedLoop(spec, task=task, method=method, substeps=substeps, neural_dt_ms=neural_dt,
+                          variables=_parse_sets(set_, variables_file) or None, **_parse_opts(opt))
+    except KeyError as e:  # an unknown variable name (with its did-you-mean)
+        raise SpecError(str(e.args[0])) from None
     loop.reset(seed=seed, noise=noise, neural_noise_mV=neural_noise)
     rec = None
     if video is not None:

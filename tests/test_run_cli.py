@@ -42,3 +42,22 @@ def test_run_rejects_bad_task_option(tmp_path):
 def test_run_rejects_bad_neural_step(tmp_path):
     r = cli("run", SPEC, "--neural-dt", "0.3", "--duration", "0.1", "--out", tmp_path / "x")
     assert r.returncode == 2 and "whole number" in r.stderr
+
+
+def test_variables_file_then_set(tmp_path):
+    """--variables FILE sets values (recorded in run.json); --set overrides single ones; a bad file is
+    reported without a traceback."""
+    vf = tmp_path / "v.yaml"
+    vf.write_text("variables:\n  d: 2.2\n  alpha: 0.4\n")
+    out = tmp_path / "run"
+    r = cli("run", SPEC, "--task", "suspended", "--duration", "0.05", "--out", out, "--variables", vf,
+            "--set", "alpha=0.5", "--no-progress")
+    assert r.returncode == 0, r.stderr
+    v = json.loads((out / "run.json").read_text())["variables"]
+    assert v["d"] == 2.2 and v["alpha"] == 0.5
+    vf.write_text("d: fast\n")
+    r = cli("run", SPEC, "--duration", "0.05", "--out", out, "--variables", vf)
+    assert r.returncode == 2 and "variables.d: expected a number" in r.stderr and "Traceback" not in r.stderr
+    vf.write_text("dd: 2.0\n")
+    r = cli("run", SPEC, "--duration", "0.05", "--out", out, "--variables", vf)
+    assert r.returncode == 2 and "did you mean 'd'" in r.stderr and "Traceback" not in r.stderr

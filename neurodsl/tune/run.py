@@ -328,13 +328,9 @@ def write_best(out: Path, problem: TuneProblem, x, fitness: float, generation: i
 
 def _values(values) -> dict[str, float]:
     if isinstance(values, (str, Path)):
-        from ..yamlio import load_yaml
+        from ..varfile import load_variables
 
-        p = Path(values)
-        if p.is_dir():
-            p = p / "best.yaml"
-        data = load_yaml(p).data
-        values = data.get("variables", data)
+        return load_variables(values)
     return {str(k): float(v) for k, v in dict(values).items()}
 
 
