@@ -27,17 +27,17 @@ description: >-
 
 variables:
   # descending drive and its gains
-  d: {value: 2.05, min: 1.0, max: 3.0, description: tonic descending drive (paper d = 2.05)}
-  c_rgf: {value: 0.05, min: 0.0, max: 0.2}
-  c_rge: {value: 0.06, min: 0.0, max: 0.2}
+  d: {value: 2.042360028037769, min: 1.0, max: 3.0, description: tonic descending drive (paper d = 2.05)}
+  c_rgf: {value: 0.11886155004323287, min: 0.0, max: 0.2}
+  c_rge: {value: 0.03654297125808566, min: 0.0, max: 0.2}
   c_pf: {value: 0.15, min: 0.0, max: 0.5}
   # RG half-centre
-  tau_rg: {value: 300, min: 100, max: 800, description: RG tau_h max (ms)}
-  w_rg_in: {value: 0.41, min: 0.1, max: 1.0}
-  w_in_rg: {value: 2.2, min: 0.5, max: 4.0}
+  tau_rg: {value: 148.65787348402043, min: 100, max: 800, description: RG tau_h max (ms)}
+  w_rg_in: {value: 0.7068441545656787, min: 0.1, max: 1.0}
+  w_in_rg: {value: 0.6979528676840001, min: 0.5, max: 4.0}
   # inter-CPG inhibition (RG-F -> In-F -| RG-F of the neighbours)
-  alpha: {value: 0.3, min: 0.0, max: 2.0, description: contralateral}
-  beta: {value: 0.3, min: 0.0, max: 2.0, description: ipsilateral}
+  alpha: {value: 0.024478442341180164, min: 0.0, max: 2.0, description: contralateral}
+  beta: {value: 0.022774960276838636, min: 0.0, max: 2.0, description: ipsilateral}
   # PF part (RG -> PF, PF -> In, In -| PF, slow PF membrane)
   pf_rg_sw: {value: 0.7, min: 0.1, max: 2.0}
   pf_rg_td: {value: 0.5, min: 0.1, max: 2.0}
@@ -57,80 +57,80 @@ variables:
   g_nap_slow: {value: 0.0, min: 0.0, max: 3.0, description: NaP conductance of PFtd and PFlo (nS)}
   c_pf_slow: {value: 0.0, min: 0.0, max: 0.5, description: drive gain of PFtd and PFlo}
   # PF -> Mn synergies, fore and hind
-  f_sw1: 1.5
-  f_sw4: 1.5
-  f_td3: 1.5
-  f_td5: 1.2
-  f_td6: 1.2
-  f_st2: 1.5
-  f_st3: 1.2
-  f_st6: 1.0
-  f_lo2: 1.0
-  f_lo4: 1.2
-  f_lo5: 1.2
-  f_lo6: 1.0
-  h_sw1: 1.5
-  h_sw4: 1.5
-  h_td3: 1.5
-  h_td5: 1.2
-  h_td6: 1.2
-  h_st2: 1.5
-  h_st3: 1.2
-  h_st6: 1.0
-  h_lo2: 1.0
-  h_lo4: 1.2
-  h_lo5: 1.2
-  h_lo6: 1.0
+  f_sw1: 0.2718555867213356
+  f_sw4: 3.2464240612570565
+  f_td3: 2.3651801286156573
+  f_td5: 2.7361451933584586
+  f_td6: 1.5378969133543199
+  f_st2: 3.7696765910593415
+  f_st3: 3.9908109151698423
+  f_st6: 1.5527832301289481
+  f_lo2: 2.0907191562904814
+  f_lo4: 1.4927310321970233
+  f_lo5: 0.725821393170727
+  f_lo6: 1.878102960928997
+  h_sw1: 3.191998053276704
+  h_sw4: 3.7723627680273712
+  h_td3: 2.9187789339956525
+  h_td5: 0.39093429420023207
+  h_td6: 3.258462543759679
+  h_st2: 3.274928941379365
+  h_st3: 1.6703529342253316
+  h_st6: 3.0526855845283567
+  h_lo2: 2.0378680604180737
+  h_lo4: 0.0581182988843852
+  h_lo5: 2.8044119197611375
+  h_lo6: 3.9180941294948943
   # feedback
-  w_Ia: {value: 0.0, min: 0.0, max: 1.0, description: Ia -> Inab-E (0 in the suspended stage)}
-  w_inab: 0.8
+  w_Ia: {value: 0.3268096468669039, min: 0.0, max: 1.0, description: Ia -> Inab-E (0 in the suspended stage)}
+  w_inab: 0.692704481602888
   w_pfst_inab: 0.3
-  w_load: {value: 0.0, min: 0.0, max: 5.0, description: leg load -| RG-F per body weight}
+  w_load: {value: 0.4256662660114393, min: 0.0, max: 5.0, description: leg load -| RG-F per body weight}
   F_load_th: {value: 2.0, description: leg load above which Ia passes (N)}
   # muscles: passive element (paper eq. 4) and output gain (eq. 1)
   k_stiff: {value: 0.05, min: 0.0, max: 0.5, description: passive stiffness gain of every muscle}
   l_eq: {value: 0.95, min: 0.7, max: 1.3, description: passive equilibrium length (l/L_opt)}
   lam: {value: 1.0, min: 0.3, max: 2.0, description: muscle output gain lambda}
-  k1: {value: 0.01, min: 0.005, max: 0.1, description: "width of the passive element's knee (l/L_opt), all muscles"}
+  k1: {value: 0.018119964851098652, min: 0.005, max: 0.1, description: "width of the passive element's knee (l/L_opt), all muscles"}
   # per muscle (default: the common values above)
-  ks_BRC: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_BRC: {value: l_eq, min: 0.7, max: 1.3}
-  ks_SVT: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_SVT: {value: l_eq, min: 0.7, max: 1.3}
-  ks_SSP: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_SSP: {value: l_eq, min: 0.7, max: 1.3}
-  ks_BRA: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_BRA: {value: l_eq, min: 0.7, max: 1.3}
-  ks_BB: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_BB: {value: l_eq, min: 0.7, max: 1.3}
-  ks_TRI: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_TRI: {value: l_eq, min: 0.7, max: 1.3}
-  ks_IP: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_IP: {value: l_eq, min: 0.7, max: 1.3}
-  ks_BFA: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_BFA: {value: l_eq, min: 0.7, max: 1.3}
-  ks_VA: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_VA: {value: l_eq, min: 0.7, max: 1.3}
-  ks_TA: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_TA: {value: l_eq, min: 0.7, max: 1.3}
-  ks_BFP: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_BFP: {value: l_eq, min: 0.7, max: 1.3}
-  ks_GA: {value: k_stiff, min: 0.0, max: 0.5}
-  leq_GA: {value: l_eq, min: 0.7, max: 1.3}
+  ks_BRC: {value: 0.31556859045942465, min: 0.0, max: 0.5}
+  leq_BRC: {value: 0.8223103077299597, min: 0.7, max: 1.3}
+  ks_SVT: {value: 0.33756755663001276, min: 0.0, max: 0.5}
+  leq_SVT: {value: 1.2927713219428565, min: 0.7, max: 1.3}
+  ks_SSP: {value: 0.09454976840985731, min: 0.0, max: 0.5}
+  leq_SSP: {value: 0.8586225826683657, min: 0.7, max: 1.3}
+  ks_BRA: {value: 0.30045884245783555, min: 0.0, max: 0.5}
+  leq_BRA: {value: 0.9087544968150082, min: 0.7, max: 1.3}
+  ks_BB: {value: 0.10156677041759377, min: 0.0, max: 0.5}
+  leq_BB: {value: 0.8900332607463891, min: 0.7, max: 1.3}
+  ks_TRI: {value: 0.40392544444389356, min: 0.0, max: 0.5}
+  leq_TRI: {value: 0.841903748938456, min: 0.7, max: 1.3}
+  ks_IP: {value: 0.4237847197104488, min: 0.0, max: 0.5}
+  leq_IP: {value: 0.7929966784214186, min: 0.7, max: 1.3}
+  ks_BFA: {value: 0.3968627753186588, min: 0.0, max: 0.5}
+  leq_BFA: {value: 0.7234428815652028, min: 0.7, max: 1.3}
+  ks_VA: {value: 0.44082151447159357, min: 0.0, max: 0.5}
+  leq_VA: {value: 0.7108780048397932, min: 0.7, max: 1.3}
+  ks_TA: {value: 0.04181558686617476, min: 0.0, max: 0.5}
+  leq_TA: {value: 1.1035428274552048, min: 0.7, max: 1.3}
+  ks_BFP: {value: 0.48774806810266974, min: 0.0, max: 0.5}
+  leq_BFP: {value: 0.7629295972956801, min: 0.7, max: 1.3}
+  ks_GA: {value: 0.4521494401292132, min: 0.0, max: 0.5}
+  leq_GA: {value: 0.7040086330719915, min: 0.7, max: 1.3}
 
   # per muscle output gain lambda (paper eq. 1; default: the common value above)
-  lam_BRC: {value: lam, min: 0.3, max: 3.0}
-  lam_SVT: {value: lam, min: 0.3, max: 3.0}
-  lam_SSP: {value: lam, min: 0.3, max: 3.0}
-  lam_BRA: {value: lam, min: 0.3, max: 3.0}
-  lam_BB: {value: lam, min: 0.3, max: 3.0}
-  lam_TRI: {value: lam, min: 0.3, max: 3.0}
-  lam_IP: {value: lam, min: 0.3, max: 3.0}
-  lam_BFA: {value: lam, min: 0.3, max: 3.0}
-  lam_VA: {value: lam, min: 0.3, max: 3.0}
-  lam_TA: {value: lam, min: 0.3, max: 3.0}
-  lam_BFP: {value: lam, min: 0.3, max: 3.0}
-  lam_GA: {value: lam, min: 0.3, max: 3.0}
+  lam_BRC: {value: 0.8553013892009742, min: 0.3, max: 3.0}
+  lam_SVT: {value: 1.7706568193085712, min: 0.3, max: 3.0}
+  lam_SSP: {value: 1.1882702699779013, min: 0.3, max: 3.0}
+  lam_BRA: {value: 0.7558468549558008, min: 0.3, max: 3.0}
+  lam_BB: {value: 0.9832211515985163, min: 0.3, max: 3.0}
+  lam_TRI: {value: 0.5428718204106582, min: 0.3, max: 3.0}
+  lam_IP: {value: 0.42167332046582934, min: 0.3, max: 3.0}
+  lam_BFA: {value: 1.38020105968003, min: 0.3, max: 3.0}
+  lam_VA: {value: 0.3792268479519305, min: 0.3, max: 3.0}
+  lam_TA: {value: 1.5562594914503545, min: 0.3, max: 3.0}
+  lam_BFP: {value: 0.8373386692712137, min: 0.3, max: 3.0}
+  lam_GA: {value: 1.652413343409322, min: 0.3, max: 3.0}
 
 circuits:
   leg:
@@ -180,45 +180,45 @@ circuits:
       Mn6: {model: markin_mn, role: Mn}
     synapses:
       # RG half-centre through interneurons
-      - RG-F -> In-F: w_rg_in
-      - RG-E -> In-E: w_rg_in
-      - In-F -| RG-E: w_in_rg
-      - In-E -| RG-F: w_in_rg
+    - RG-F -> In-F: w_rg_in
+    - RG-E -> In-E: w_rg_in
+    - In-F -| RG-E: w_in_rg
+    - In-E -| RG-F: w_in_rg
       # RG -> PF
-      - RG-F -> PFsw: pf_rg_sw
-      - RG-F -> PFtd: pf_rg_td
-      - RG-E -> PFst: pf_rg_st
-      - RG-E -> PFlo: pf_rg_lo
-      - In-E -| PFsw: pf_rgin
-      - In-F -| PFst: pf_rgin
+    - RG-F -> PFsw: pf_rg_sw
+    - RG-F -> PFtd: pf_rg_td
+    - RG-E -> PFst: pf_rg_st
+    - RG-E -> PFlo: pf_rg_lo
+    - In-E -| PFsw: pf_rgin
+    - In-F -| PFst: pf_rgin
       # PF -> own interneuron, then the paper's inhibition pattern
-      - PFsw -> In-sw: pf_in
-      - PFtd -> In-td: pf_in
-      - PFst -> In-st: pf_in
-      - PFlo -> In-lo: pf_in
-      - In-lo -| PFst: pf_lo_st
-      - In-td -| PFst: pf_td_st
-      - In-sw -| PFlo: pf_sw_lo
-      - In-sw -| PFst: pf_sw_st
-      - In-st -| PFlo: pf_st_lo
-      - In-st -| PFsw: pf_st_sw
-      - In-st -| PFtd: pf_st_td
+    - PFsw -> In-sw: pf_in
+    - PFtd -> In-td: pf_in
+    - PFst -> In-st: pf_in
+    - PFlo -> In-lo: pf_in
+    - In-lo -| PFst: pf_lo_st
+    - In-td -| PFst: pf_td_st
+    - In-sw -| PFlo: pf_sw_lo
+    - In-sw -| PFst: pf_sw_st
+    - In-st -| PFlo: pf_st_lo
+    - In-st -| PFsw: pf_st_sw
+    - In-st -| PFtd: pf_st_td
       # PF -> Mn synergies
-      - PFsw -> Mn1: sw1
-      - PFsw -> Mn4: sw4
-      - PFtd -> Mn3: td3
-      - PFtd -> Mn5: td5
-      - PFtd -> Mn6: td6
-      - PFst -> Mn2: st2
-      - PFst -> Mn3: st3
-      - PFst -> Mn6: st6
-      - PFlo -> Mn2: lo2
-      - PFlo -> Mn4: lo4
-      - PFlo -> Mn5: lo5
-      - PFlo -> Mn6: lo6
+    - PFsw -> Mn1: sw1
+    - PFsw -> Mn4: sw4
+    - PFtd -> Mn3: td3
+    - PFtd -> Mn5: td5
+    - PFtd -> Mn6: td6
+    - PFst -> Mn2: st2
+    - PFst -> Mn3: st3
+    - PFst -> Mn6: st6
+    - PFlo -> Mn2: lo2
+    - PFlo -> Mn4: lo4
+    - PFlo -> Mn5: lo5
+    - PFlo -> Mn6: lo6
       # Ia gating interneuron onto the proximal extensor
-      - PFst -> Inab-E: w_pfst_inab
-      - Inab-E -> Mn2: w_inab
+    - PFst -> Inab-E: w_pfst_inab
+    - Inab-E -> Mn2: w_inab
     drives:
       d:
         targets: {RG-F: c_rgf, RG-E: c_rge, PFsw: c_pf, PFtd: c_pf_slow, PFst: c_pf, PFlo: c_pf_slow}
@@ -309,14 +309,14 @@ drives:
 
 synapses:
   # inter-CPG inhibition (paper Fig. 6): contralateral alpha, ipsilateral beta
-  - {source: LF.In-F, target: RF.RG-F, weight: alpha, type: inhibitory}
-  - {source: RF.In-F, target: LF.RG-F, weight: alpha, type: inhibitory}
-  - {source: LH.In-F, target: RH.RG-F, weight: alpha, type: inhibitory}
-  - {source: RH.In-F, target: LH.RG-F, weight: alpha, type: inhibitory}
-  - {source: LF.In-F, target: LH.RG-F, weight: beta, type: inhibitory}
-  - {source: LH.In-F, target: LF.RG-F, weight: beta, type: inhibitory}
-  - {source: RF.In-F, target: RH.RG-F, weight: beta, type: inhibitory}
-  - {source: RH.In-F, target: RF.RG-F, weight: beta, type: inhibitory}
+- {source: LF.In-F, target: RF.RG-F, weight: alpha, type: inhibitory}
+- {source: RF.In-F, target: LF.RG-F, weight: alpha, type: inhibitory}
+- {source: LH.In-F, target: RH.RG-F, weight: alpha, type: inhibitory}
+- {source: RH.In-F, target: LH.RG-F, weight: alpha, type: inhibitory}
+- {source: LF.In-F, target: LH.RG-F, weight: beta, type: inhibitory}
+- {source: LH.In-F, target: LF.RG-F, weight: beta, type: inhibitory}
+- {source: RF.In-F, target: RH.RG-F, weight: beta, type: inhibitory}
+- {source: RH.In-F, target: RF.RG-F, weight: beta, type: inhibitory}
 
 body:
   spec: ../bodies/cat.yaml
@@ -337,7 +337,7 @@ body:
     "*.GA": {k_stiff: ks_GA, l_eq: leq_GA, lambda: lam_GA}
 
 monitors:
-  - {populations: all, variables: [V], every: 1 ms}
+- {populations: all, variables: [V], every: 1 ms}
 
 # exponential midpoint (2nd order) at 0.5 ms: stable with the large conductances that load feedback
 # can produce (RK4 at 1 ms is not), 4 right-hand-side evaluations per physics step like RK4

@@ -136,6 +136,20 @@ variables:
   m_mn5: {value: 1.4, min: 0.0, max: 3.0, description: "PF-PB -> Mn-BFP"}
   m_mn6: {value: 1.5, min: 0.0, max: 3.0, description: "PF-SO -> Mn-GA"}
 
+  # per muscle output gain lambda (as in habu2019_cat.yaml; default: the common value)
+  lam_BRC: {value: lam, min: 0.3, max: 3.0}
+  lam_SVT: {value: lam, min: 0.3, max: 3.0}
+  lam_SSP: {value: lam, min: 0.3, max: 3.0}
+  lam_BRA: {value: lam, min: 0.3, max: 3.0}
+  lam_BB: {value: lam, min: 0.3, max: 3.0}
+  lam_TRI: {value: lam, min: 0.3, max: 3.0}
+  lam_IP: {value: lam, min: 0.3, max: 3.0}
+  lam_BFA: {value: lam, min: 0.3, max: 3.0}
+  lam_VA: {value: lam, min: 0.3, max: 3.0}
+  lam_TA: {value: lam, min: 0.3, max: 3.0}
+  lam_BFP: {value: lam, min: 0.3, max: 3.0}
+  lam_GA: {value: lam, min: 0.3, max: 3.0}
+
 circuits:
   leg:
     parameters:
@@ -342,18 +356,18 @@ body:
   muscle_model: {k1: k1}
   muscles:
     "*": {lambda: lam}
-    "*.BRC": {k_stiff: ks_BRC, l_eq: leq_BRC}
-    "*.SVT": {k_stiff: ks_SVT, l_eq: leq_SVT}
-    "*.SSP": {k_stiff: ks_SSP, l_eq: leq_SSP}
-    "*.BRA": {k_stiff: ks_BRA, l_eq: leq_BRA}
-    "*.BB": {k_stiff: ks_BB, l_eq: leq_BB}
-    "*.TRI": {k_stiff: ks_TRI, l_eq: leq_TRI}
-    "*.IP": {k_stiff: ks_IP, l_eq: leq_IP}
-    "*.BFA": {k_stiff: ks_BFA, l_eq: leq_BFA}
-    "*.VA": {k_stiff: ks_VA, l_eq: leq_VA}
-    "*.TA": {k_stiff: ks_TA, l_eq: leq_TA}
-    "*.BFP": {k_stiff: ks_BFP, l_eq: leq_BFP}
-    "*.GA": {k_stiff: ks_GA, l_eq: leq_GA}
+    "*.BRC": {k_stiff: ks_BRC, l_eq: leq_BRC, lambda: lam_BRC}
+    "*.SVT": {k_stiff: ks_SVT, l_eq: leq_SVT, lambda: lam_SVT}
+    "*.SSP": {k_stiff: ks_SSP, l_eq: leq_SSP, lambda: lam_SSP}
+    "*.BRA": {k_stiff: ks_BRA, l_eq: leq_BRA, lambda: lam_BRA}
+    "*.BB": {k_stiff: ks_BB, l_eq: leq_BB, lambda: lam_BB}
+    "*.TRI": {k_stiff: ks_TRI, l_eq: leq_TRI, lambda: lam_TRI}
+    "*.IP": {k_stiff: ks_IP, l_eq: leq_IP, lambda: lam_IP}
+    "*.BFA": {k_stiff: ks_BFA, l_eq: leq_BFA, lambda: lam_BFA}
+    "*.VA": {k_stiff: ks_VA, l_eq: leq_VA, lambda: lam_VA}
+    "*.TA": {k_stiff: ks_TA, l_eq: leq_TA, lambda: lam_TA}
+    "*.BFP": {k_stiff: ks_BFP, l_eq: leq_BFP, lambda: lam_BFP}
+    "*.GA": {k_stiff: ks_GA, l_eq: leq_GA, lambda: lam_GA}
 
 monitors:
   - {populations: all, variables: [V], every: 1 ms}

@@ -30,20 +30,13 @@ def register(app: typer.Typer) -> None:
         workers: int = typer.Option(1, "--workers", "-j", help="worker processes for the tuning"),
         figures: bool = typer.Option(True, help="write the figures"),
         set_: List[str] = typer.Option([], "--set", help="NAME=VALUE for every spec that has the variable (repeatable)"),
+        variables_file: Path = typer.Option(None, "--variables", help="variable file: its values for every spec that has the variable"),
     ) -> None:
         """Compare CPG topologies on the same body, task and metrics (table + figures)."""
+        from .cli import _parse_sets
         from .compare import compare
-        from .errors import SpecError
 
-        values = {}
-        for item in set_:
-            name, eq, val = item.partition("=")
-            try:
-                values[name.strip()] = float(val)
-            except ValueError:
-                raise SpecError(f"--set {item}: expected NAME=NUMBER") from None
-            if not eq:
-                raise SpecError(f"--set {item}: expected NAME=NUMBER")
+        values = _parse_sets(set_, variables_file)
         res = compare(specs, task=task, duration=duration, tune_budget=tune_budget, out=out, transient=transient,
                       workers=workers, figures=figures, variables=values)
         typer.echo((out / "compare.md").read_text())

@@ -19,7 +19,9 @@ M2016 = ROOT / "networks" / "markin2016_cat.yaml"
 def short(tmp_path_factory):
     out = tmp_path_factory.mktemp("cmp")
     r = subprocess.run([sys.executable, "-m", "neurodsl", "compare", str(LIMB), str(M2016), str(HABU),
-                        "--task", "suspended", "--duration", "4.5", "--out", str(out)], capture_output=True, text=True)
+                        "--task", "suspended", "--duration", "4.5", "--out", str(out),
+                        # the paper's first stage: habu2019_cat's suspended-stage values
+                        "--variables", str(ROOT / "networks" / "habu2019_cat.suspended.yaml")], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     return out
 

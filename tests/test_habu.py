@@ -7,6 +7,7 @@ import neurodsl as nd
 from conftest import ROOT
 
 SPEC = ROOT / "networks" / "habu2019_cat.yaml"
+SUSPENDED = ROOT / "networks" / "habu2019_cat.suspended.yaml"  # the paper's first stage's values
 LEGS = ("LF", "RF", "LH", "RH")
 
 
@@ -60,7 +61,10 @@ def suspended():
     from neurodsl.analysis.loop import loop_summary
     from neurodsl.coupling import ClosedLoop
 
-    loop = ClosedLoop(SPEC, task="suspended")  # the spec's integrator (RK4, 1 ms)
+    from neurodsl.varfile import load_variables
+
+    # the suspended stage's values; the spec's integrator (exponential midpoint, 2 x 0.5 ms)
+    loop = ClosedLoop(SPEC, task="suspended", variables=load_variables(SUSPENDED))
     r = loop.run(8.0)
     return r, loop_summary(r.t, r.outputs, r.names, r.sensor_names, r.sensors, r.meta, transient=3.0)
 

@@ -346,6 +346,7 @@ def apply_to_spec(spec: str | Path, values, out: str | Path) -> Path:
     vals = _values(values)
     y = YAML(typ="rt")
     y.preserve_quotes = True
+    y.width = 4096  # keep the file's lines as they are (ruamel wraps at 80 by default)
     doc = y.load(src.read_text(encoding="utf-8"))
     var = doc.get("variables")
     if var is None:
