@@ -187,6 +187,7 @@ def run(spec: Path,
         record_every: int = typer.Option(1, help="record every N physics steps"),
         video: Path = typer.Option(None, help="also write a video of the run (.mp4 or .gif; headless, MUJOCO_GL=egl)"),
         camera: str = typer.Option("cat/track", help="camera for --video (cat/track follows the cat, cat/side)"),
+        video_duration: float = typer.Option(None, "--video-duration", help="film only the first SECONDS of the run (default: all of it)"),
         progress: bool = typer.Option(True, help="show a progress bar")) -> None:
     """Run network <-> muscles <-> physics in lock-step on a task; write traces and run.json."""
     from .coupling import ClosedLoop
@@ -205,9 +206,18 @@ def run(spec: Path,
         from .body.render import Recorder
 
         rec = Recorder(loop.cat.model, camera=camera, stream_to=video, fps=30)
+    frame = None
+    if rec is not None:
+        frame = rec.frame
+        if video_duration is not None:
+            t_end = loop.cat.data.time + float(video_duration) + 1e-9
+
+            def frame(data, _f=rec.frame):  # noqa: F811 - the first SECONDS only
+                if data.time <= t_end:
+                    _f(data)
     try:
         res = loop.run(duration, record_every=record_every, progress=progress and sys.stderr.isatty(),
-                       frame=rec.frame if rec else None, frame_every=33)
+                       frame=frame, frame_every=33)
     finally:
         if rec is not None:
             rec.close()

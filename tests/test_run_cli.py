@@ -34,6 +34,17 @@ def test_run_summary_plot_video(tmp_path):
     assert iio.get_reader(out / "run.mp4").count_frames() == 45  # 1.5 s at 30 frames/s
 
 
+def test_video_of_the_first_seconds_only(tmp_path):
+    out = tmp_path / "run"
+    r = cli("run", SPEC, "--task", "suspended", "--duration", "1.0", "--out", out, "--video", out / "v.mp4",
+            "--video-duration", "0.5", "--no-progress")
+    assert r.returncode == 0, r.stderr
+    import imageio.v2 as iio
+
+    assert iio.get_reader(out / "v.mp4").count_frames() == 15  # 0.5 s at 30 frames/s
+    assert json.loads((out / "run.json").read_text())["duration_s"] == 1.0
+
+
 def test_run_rejects_bad_task_option(tmp_path):
     r = cli("run", SPEC, "--task", "slope", "--opt", "angel=9", "--duration", "0.1", "--out", tmp_path / "x")
     assert r.returncode == 2 and "angle" in r.stderr and "Traceback" not in r.stderr
