@@ -9,7 +9,7 @@ neurodsl_tune: 1
 description: habu2019 cat, flat ground, paper's GA
 network: ../networks/habu2019_cat.yaml
 parameters:
-  "*": spec                               # 37 variables with min/max in the network
+  "*": spec                               # the 68 variables with min/max in the network (session 2)
   w_load: {bounds: spec, init: 1.0}       # feedback on: start away from the suspended stage's 0
   w_Ia: {bounds: spec, init: 0.3}
 initial: {distribution: gaussian, spread: 10 %, relative_to: range, include_current: true}
