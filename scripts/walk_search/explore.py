@@ -10,6 +10,10 @@ lateral-sequence walk); docs/tuning.md, "The walking cat", explains the fitness 
     python scripts/walk_search/explore.py networks/habu2019_cat.yaml runs/search_walk \
         --start scripts/walk_search/start_walk.json --seeds 0 1 --duration 10
 
+    # session 2's last, unfinished search: single steps, four starts (see docs/tuning.md)
+    python scripts/walk_search/explore.py networks/habu2019_cat.yaml runs/search_steps \
+        --start scripts/walk_search/start_stepgate.json --seeds -1 0 1 2 --duration 10 --step-gate
+
 Writes OUT/best.json (atomically) after every improvement; one line per generation on stdout.
 The session's runs went through several restarts (from the previous best, other CMA seeds and
 step sizes), so these commands retrace the method, not the exact sequence of generations.
@@ -22,6 +26,7 @@ import yaml
 SPEC = None
 SEEDS = [0, 1]
 PERIOD_GATE = True
+STEP_GATE = False
 _LOOP = None
 LEGS = ("LF", "RF", "LH", "RH")
 
@@ -58,7 +63,10 @@ def evaluate_one(args):
         _LOOP = ClosedLoop(SPEC, task="flat")
     try:
         _LOOP.set_variables(values)
-        _LOOP.reset(seed=seed, noise=0.02, neural_noise_mV=1.0)
+        if seed < 0:  # the unperturbed start
+            _LOOP.reset()
+        else:
+            _LOOP.reset(seed=seed, noise=0.02, neural_noise_mV=1.0)
         res = _LOOP.run(duration, record_every=10, stop_on_fall=True, fall_height=zmin)
         t = res.t; x = res.sensor("torso.x"); z = res.sensor("torso.z")
         p = res.sensor("torso.pitch"); r = res.sensor("torso.roll")
@@ -88,13 +96,21 @@ def evaluate_one(args):
             po = pf_phase_order(t[k], outs, res.names, leg, 1.0)
             order.append((po or {}).get("fraction_in_order") or 0.0)
         T = float(np.mean(per))
+        step_gate = 1.0
+        if STEP_GATE:  # one stance per CPG cycle: penalise double steps (stance onsets from the foot load)
+            steps = []
+            for leg, c in zip(LEGS, got):
+                st = res.sensor(f"{leg}.foot.load")[k] > 1.18
+                on = int(np.sum(st[1:] & ~st[:-1] & (t[k][1:] >= 1.0)))
+                steps.append(min(1.0, 1.15 * max(c, 1) / max(on, 1)))
+            step_gate = float(np.mean(steps))
         pf = (T / 0.45 if T < 0.45 else (0.8 / T if T > 0.8 else 1.0)) if PERIOD_GATE else 1.0
         exp = max(1.0, (tend - 1.0) / min(T, 0.8) - 1.0)
-        rhythm = min(1.0, min(got) / exp) * min(1.0, pf) ** 4
+        rhythm = min(1.0, min(got) / exp) * min(1.0, pf) ** 4 * step_gate ** 2
         if PERIOD_GATE:
             rhythm *= 0.3 + 0.7 * float(np.mean(order))
         f = (best + 1.0 * max(0.0, dist) + 0.05 * tend) * rhythm
-        return f, {"loco": best, "dist": round(dist, 3), "tend": tend, "rhythm": round(rhythm, 2), "T": round(T, 3), "pf": round(float(np.mean(order)), 2)}
+        return f, {"loco": best, "dist": round(dist, 3), "tend": tend, "rhythm": round(rhythm, 2), "T": round(T, 3), "pf": round(float(np.mean(order)), 2), "steps": round(step_gate, 2)}
     except Exception as e:
         return -1.0, {"error": str(e)[:200]}
 
@@ -108,10 +124,12 @@ def main():
     ap.add_argument("--duration", type=float, default=10.0); ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--wload", type=float, default=0.5); ap.add_argument("--zmin", type=float, default=0.24)
     ap.add_argument("--angle", type=float, default=20.0); ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1], help="starts per candidate")
+    ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1], help="starts per candidate (-1: unperturbed)")
     ap.add_argument("--no-period-gate", action="store_true", help="no period and PF-order gates (the bound's search)")
+    ap.add_argument("--step-gate", action="store_true", help="penalise more than one stance per CPG cycle")
     a = ap.parse_args()
-    global SEEDS, PERIOD_GATE
+    global SEEDS, PERIOD_GATE, STEP_GATE
+    STEP_GATE = a.step_gate
     SPEC = a.net
     SEEDS = list(a.seeds)
     PERIOD_GATE = not a.no_period_gate
