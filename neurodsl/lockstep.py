@@ -60,36 +60,32 @@ def lockstep(n, fresh, Y, t_ms, dt_ms, h, nsub, method, FB, IB, meta, tab_t, tab
     ns = scale.shape[0]
     L = rbuf.shape[0]
     r = r0
-    info[0] = 0
-    info[2] = 0
+    code = 0
+    done = n
+    fsum = 0.0
     for j in range(n):
         if not fresh:
             fill_sensors(sd, sadr, nj, nm, nf, inv_L, force, act, sens)
         fresh = False
         if L == 1:
-            if couple_step(Y, t_ms, h, nsub, method, FB, IB, meta, tab_t, tab_v, ext, WK, status,
-                           sens, cidx, scale, u):
-                info[0] = 1
-                info[1] = released
-                info[3] = r
-                finfo[1] = t_ms
-                return j
+            bad = couple_step(Y, t_ms, h, nsub, method, FB, IB, meta, tab_t, tab_v, ext, WK, status,
+                              sens, cidx, scale, u)
         else:  # per-sensor delays: a ring buffer of whole physics steps
             k = k0 + j
             for c in range(ns):
                 rbuf[k % L, c] = sens[cidx[c]] * scale[c]
             for c in range(ns):
                 ext[0, c] = rbuf[(k - delay[c]) % L, c]
-            if advance(Y, t_ms, h, nsub, method, FB, IB, meta, tab_t, tab_v, ext, WK, status):
-                info[0] = 1
-                info[1] = released
-                info[3] = r
-                finfo[1] = t_ms
-                return j
-            outputs_member(t_ms + dt_ms, Y[0], 0, FB, IB, meta, out)
-            for i in range(mn.shape[0]):
-                if mn[i] >= 0:
-                    u[i] = out[mn[i]]
+            bad = advance(Y, t_ms, h, nsub, method, FB, IB, meta, tab_t, tab_v, ext, WK, status)
+            if not bad:
+                outputs_member(t_ms + dt_ms, Y[0], 0, FB, IB, meta, out)
+                for i in range(mn.shape[0]):
+                    if mn[i] >= 0:
+                        u[i] = out[mn[i]]
+        if bad:
+            code = 1
+            done = j
+            break
         t_ms += dt_ms
         fsum = muscle_step(tl, tv, u, act, P, C, alpha_up, alpha_down, force, ctrl, bias, act0)
         if released == 0 and t_phys >= release_time - 1e-12:
@@ -102,12 +98,9 @@ def lockstep(n, fresh, Y, t_ms, dt_ms, h, nsub, method, FB, IB, meta, tab_t, tab
         for w in range(warn.shape[0]):
             total += warn[w]
         if total != warn_total or not math.isfinite(fsum):
-            info[0] = 2
-            info[1] = released
-            info[3] = r
-            finfo[0] = fsum
-            finfo[1] = t_ms
-            return j + 1
+            code = 2
+            done = j + 1
+            break
         if rec_every > 0 and (s0 + j + 1) % rec_every == 0 and r < rec_t.shape[0]:
             fill_sensors(sd, sadr, nj, nm, nf, inv_L, force, act, sens)
             fresh = True
@@ -118,18 +111,16 @@ def lockstep(n, fresh, Y, t_ms, dt_ms, h, nsub, method, FB, IB, meta, tab_t, tab
             rec_t[r] = t_ms / 1000.0
             r += 1
             if z_idx >= 0 and sens[z_idx] < fall_height:
-                info[0] = 3
-                info[1] = released
-                info[2] = 1
-                info[3] = r
-                finfo[1] = t_ms
-                return j + 1
+                code = 3
+                done = j + 1
+                break
+    info[0] = code
     info[1] = released
     info[2] = 1 if fresh else 0
     info[3] = r
-    finfo[0] = 0.0
+    finfo[0] = fsum if code == 2 else 0.0
     finfo[1] = t_ms
-    return n
+    return done
 '''
 
 _MODULES: dict[str, object] = {}
