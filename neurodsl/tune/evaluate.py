@@ -28,7 +28,7 @@ from typing import Any, Optional
 
 import numpy as np
 
-from .fitness import combine, loop_terms, period_error
+from .fitness import combine, fall_floor, loop_terms, period_error
 
 __all__ = ["EvalJob", "Outcome", "evaluate_chunk", "job_from_problem"]
 
@@ -184,10 +184,7 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
         r += 1
         if task.stop_on_fall and z_ref is not None and r % check_every == 0:
             row = buf[r - 1]
-            floor = task.fall_height_fraction * z_ref
-            if task.fall_height is not None:
-                floor = max(floor, task.fall_height)
-            if (row[1] < floor or abs(row[2]) > task.fall_angle
+            if (row[1] < fall_floor(z_ref, task.fall_height_fraction, task.fall_height) or abs(row[2]) > task.fall_angle
                     or abs(row[3]) > task.fall_angle):
                 break
         if stop_slow and r % check_every == 0 and r - 1 - lag >= 0 and ts[r - 1] >= loco.settle + loco.window - 1e-9:

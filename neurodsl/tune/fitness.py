@@ -34,6 +34,13 @@ __all__ = ["fall_time", "locomotion_time", "loop_terms", "combine", "period_erro
 G = 9.81
 
 
+def fall_floor(z_ref: float, height_fraction: float, min_height: float | None = None) -> float:
+    """Torso height below which the cat has fallen: ``height_fraction`` × its reference height,
+    raised to ``min_height`` (m) when that is given."""
+    floor = height_fraction * z_ref
+    return floor if min_height is None else max(floor, min_height)
+
+
 def fall_time(t, z, roll, pitch, height_fraction: float = 0.6, angle: float = np.radians(45.0),
               min_height: float | None = None) -> float | None:
     """First time the torso is below ``height_fraction`` × its height at 0.5 s (or below
@@ -42,8 +49,7 @@ def fall_time(t, z, roll, pitch, height_fraction: float = 0.6, angle: float = np
     if t.size == 0:
         return None
     k0 = min(len(t) - 1, int(np.searchsorted(t, t[0] + 0.5)))
-    floor = height_fraction * z[k0] if min_height is None else max(height_fraction * z[k0], min_height)
-    bad = (np.asarray(z) < floor) | (np.abs(roll) > angle) | (np.abs(pitch) > angle)
+    bad = (np.asarray(z) < fall_floor(z[k0], height_fraction, min_height)) | (np.abs(roll) > angle) | (np.abs(pitch) > angle)
     bad[:k0] = False
     if bad.any():
         return float(t[int(np.argmax(bad))])
