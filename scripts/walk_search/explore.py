@@ -27,6 +27,9 @@ SPEC = None
 SEEDS = [0, 1]
 PERIOD_GATE = True
 STEP_GATE = False
+STEP_POWER = 2.0
+DIST_WEIGHT = 1.0
+SPEED_TARGET = 0.0
 _LOOP = None
 LEGS = ("LF", "RF", "LH", "RH")
 
@@ -106,10 +109,12 @@ def evaluate_one(args):
             step_gate = float(np.mean(steps))
         pf = (T / 0.45 if T < 0.45 else (0.8 / T if T > 0.8 else 1.0)) if PERIOD_GATE else 1.0
         exp = max(1.0, (tend - 1.0) / min(T, 0.8) - 1.0)
-        rhythm = min(1.0, min(got) / exp) * min(1.0, pf) ** 4 * step_gate ** 2
+        rhythm = min(1.0, min(got) / exp) * min(1.0, pf) ** 4 * step_gate ** STEP_POWER
         if PERIOD_GATE:
             rhythm *= 0.3 + 0.7 * float(np.mean(order))
-        f = (best + 1.0 * max(0.0, dist) + 0.05 * tend) * rhythm
+        if SPEED_TARGET > 0:  # mean speed over the time up, squared shortfall below the target
+            rhythm *= min(1.0, max(0.0, dist) / max(tend - 0.5, 1.0) / SPEED_TARGET) ** 2
+        f = (best + DIST_WEIGHT * max(0.0, dist) + 0.05 * tend) * rhythm
         return f, {"loco": best, "dist": round(dist, 3), "tend": tend, "rhythm": round(rhythm, 2), "T": round(T, 3), "pf": round(float(np.mean(order)), 2), "steps": round(step_gate, 2)}
     except Exception as e:
         return -1.0, {"error": str(e)[:200]}
@@ -127,9 +132,15 @@ def main():
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1], help="starts per candidate (-1: unperturbed)")
     ap.add_argument("--no-period-gate", action="store_true", help="no period and PF-order gates (the bound's search)")
     ap.add_argument("--step-gate", action="store_true", help="penalise more than one stance per CPG cycle")
+    ap.add_argument("--step-power", type=float, default=2.0, help="exponent of the step gate in the fitness")
+    ap.add_argument("--dist-weight", type=float, default=1.0, help="weight of the distance (m) against locomotion time (s)")
+    ap.add_argument("--speed-target", type=float, default=0.0, help="m/s; below it the fitness is scaled by (v/target)^2")
     a = ap.parse_args()
-    global SEEDS, PERIOD_GATE, STEP_GATE
+    global SEEDS, PERIOD_GATE, STEP_GATE, STEP_POWER, DIST_WEIGHT, SPEED_TARGET
+    SPEED_TARGET = a.speed_target
     STEP_GATE = a.step_gate
+    STEP_POWER = a.step_power
+    DIST_WEIGHT = a.dist_weight
     SPEC = a.net
     SEEDS = list(a.seeds)
     PERIOD_GATE = not a.no_period_gate
