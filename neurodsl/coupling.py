@@ -71,12 +71,24 @@ class LoopResult:
         return r
 
 
+def _variables(values):
+    """A variable file's values (``str``/``Path``), or the mapping as given."""
+    if isinstance(values, (str, Path)):
+        from .varfile import load_variables
+
+        return load_variables(values)
+    return values
+
+
 class ClosedLoop:
     """A compiled network bound to a body in a task.
 
     ``ClosedLoop(network, task="suspended", body=None, method=None, substeps=None, variables=None,
     **task_params)``; method and substeps default to the spec's ``simulation`` section.  ``network`` is a path, a :class:`ResolvedNetwork` or a
     :class:`CompiledNetwork`; ``body`` a body spec path (default ``bodies/cat.yaml``).
+
+    ``variables``: values of named variables, a mapping or a variable file such as
+    ``networks/habu2019_cat.bound.yaml``.
 
     ``compiled``: run the physics steps of the cat in one compiled function
     (:mod:`neurodsl.lockstep`; the same trajectory, 2-3x faster).  ``None`` (default): whenever
@@ -85,10 +97,11 @@ class ClosedLoop:
     """
 
     def __init__(self, network: Any, task: str = "suspended", body: Any = None, method: str | None = None,
-                 substeps: int | None = None, variables: Mapping[str, float] | None = None, neural_dt_ms: float | None = None,
+                 substeps: int | None = None, variables: Mapping[str, float] | str | Path | None = None, neural_dt_ms: float | None = None,
                  compiled: bool | None = None, **task_params):
         from .body.fastloop import FastCat
 
+        variables = _variables(variables)
         if isinstance(network, CompiledNetwork):
             self.cn = network
             if variables:
@@ -253,9 +266,10 @@ class ClosedLoop:
             else:
                 P[row, idx] = float(evaluate(expr, env))  # in place: the muscle kernel reads this array
 
-    def set_variables(self, values: Mapping[str, float] | None) -> None:
-        """New values of named variables for network and body (no recompilation)."""
-        self.cn.set_variables(values or {})
+    def set_variables(self, values: Mapping[str, float] | str | Path | None) -> None:
+        """New values of named variables for network and body (no recompilation); ``values`` is a
+        mapping or a variable file (:func:`neurodsl.varfile.load_variables`)."""
+        self.cn.set_variables(_variables(values) or {})
         self._apply_body_params()
 
     # ------------------------------------------------------------------------------ running
