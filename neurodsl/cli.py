@@ -158,16 +158,9 @@ def simulate(spec: Path,
 
 
 def _parse_opts(opts: Optional[List[str]]) -> dict:
-    out = {}
-    for s in opts or []:
-        if "=" not in s:
-            raise SpecError(f"--opt expects KEY=VALUE, got '{s}'")
-        k, v = s.split("=", 1)
-        try:
-            out[k.strip()] = float(v)
-        except ValueError:
-            out[k.strip()] = v.strip()
-    return out
+    from .options import parse_key_values
+
+    return parse_key_values(opts, "--opt")
 
 
 @app.command()

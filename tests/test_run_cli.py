@@ -72,3 +72,29 @@ def test_variables_file_then_set(tmp_path):
     vf.write_text("dd: 2.0\n")
     r = cli("run", SPEC, "--duration", "0.05", "--out", out, "--variables", vf)
     assert r.returncode == 2 and "did you mean 'd'" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_task_option_values_json_lists_and_words():
+    from neurodsl.errors import SpecError
+    from neurodsl.options import parse_key_values
+
+    got = parse_key_values(["angle=9", "at=0.86,0,0.3611", "at2=[1, 2.5, 3]", "side=right", "on=true", "x=1e-3"])
+    assert got == {"angle": 9, "at": [0.86, 0.0, 0.3611], "at2": [1, 2.5, 3], "side": "right", "on": True, "x": 0.001}
+    assert parse_key_values(["name=a,b"]) == {"name": "a,b"}  # not numbers: a word
+    import pytest
+
+    with pytest.raises(SpecError, match="KEY=VALUE"):
+        parse_key_values(["angle"])
+    with pytest.raises(SpecError, match="KEY=VALUE"):
+        parse_key_values(["=3"])
+
+
+def test_run_pendulum_aimed_with_a_list_option(tmp_path):
+    """--opt at=x,y,z reaches the task (recorded in run.json); a malformed one is a clear error."""
+    out = tmp_path / "p"
+    r = cli("run", SPEC, "--task", "pendulum", "--opt", "side=right", "--opt", "at=0.5,-0.105,0.3211",
+            "--duration", "0.2", "--out", out, "--no-progress")
+    assert r.returncode == 0, r.stderr
+    assert json.loads((out / "run.json").read_text())["task_params"] == {"side": "right", "at": [0.5, -0.105, 0.3211]}
+    r = cli("run", SPEC, "--task", "pendulum", "--opt", "at=0.5,0", "--duration", "0.2", "--out", tmp_path / "q")
+    assert r.returncode == 2 and "three numbers" in r.stderr and "Traceback" not in r.stderr

@@ -85,16 +85,9 @@ def _print_summary(s: dict) -> None:
 
 
 def _parse_params(items: list[str]) -> dict:
-    out = {}
-    for it in items or []:
-        if "=" not in it:
-            raise typer.BadParameter(f"expected KEY=VALUE, got '{it}'")
-        k, v = it.split("=", 1)
-        try:
-            out[k] = json.loads(v)
-        except json.JSONDecodeError:
-            out[k] = v
-    return out
+    from ..options import parse_key_values
+
+    return parse_key_values(items, "--param")
 
 
 def _excitation_arg(text: str):

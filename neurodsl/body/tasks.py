@@ -167,7 +167,13 @@ class CatTask(composer.Task):
         r = float(p["radius"])
         h0 = self.spec.torso.height
         if p["at"] is not None:
-            at = [float(v) for v in p["at"]]
+            at = p["at"]
+            if isinstance(at, str) or not hasattr(at, "__len__") or len(at) != 3:
+                raise SpecError(f"pendulum 'at' must be three numbers [x, y, z] (m), not {at!r}")
+            try:
+                at = [float(v) for v in at]
+            except (TypeError, ValueError):
+                raise SpecError(f"pendulum 'at' must be three numbers [x, y, z] (m), not {at!r}") from None
         elif side == "front":
             front = max(_geom_extent_x(g) for g in self.spec.torso.geoms)
             at = [front + r + 0.005, 0.0, h0 + 0.06]
@@ -192,7 +198,9 @@ class CatTask(composer.Task):
         string.add("site", site="pendulum_pivot")
         string.add("site", site="pendulum_bob")
         # held where it starts until release_time (CatCore switches this off)
-        root.equality.add("weld", name="pendulum_hold", body1="pendulum")
+        # anchored at the bob (world coordinates: body2 is the world); with the default anchor, the
+        # world origin, the weld held the bob only when it hung over the origin
+        root.equality.add("weld", name="pendulum_hold", body1="pendulum", anchor=start)
 
     # ------------------------------------------------------------------ composer API
     @property

@@ -37,7 +37,9 @@ STEP_GATE = False
 STEP_POWER = 2.0
 DIST_WEIGHT = 1.0
 SPEED_TARGET = 0.0
-_LOOP = None
+_LOOPS = {}
+TERRAINS = []  # [(task, {option: value})], each run once from the unperturbed start
+TERRAIN_SPEED = 0.2
 LEGS = ("LF", "RF", "LH", "RH")
 
 
@@ -58,26 +60,38 @@ def names_and_bounds(net, wload_max):
 def evaluate(args):
     values, duration, seeds, zmin, ang = args
     outs = [evaluate_one((values, duration, sd, zmin, ang)) for sd in seeds]
+    outs += [evaluate_one((values, duration, -1, zmin, ang), task) for task in TERRAINS]
     fs = [o[0] for o in outs]
     f = 0.5 * (float(np.mean(fs)) + float(np.min(fs)))
     return f, {"per_seed": [round(x, 2) for x in fs], "worst": outs[int(np.argmin(fs))][1]}
 
 
-def evaluate_one(args):
-    global _LOOP
+def parse_terrain(s):
+    """'slope:angle=9' -> ('slope', {'angle': 9.0})"""
+    name, _, rest = s.partition(":")
+    opts = {}
+    for kv in filter(None, rest.split(",")):
+        k, v = kv.split("=")
+        opts[k] = float(v)
+    return name, opts
+
+
+def evaluate_one(args, task=("flat", {})):
     values, duration, seed, zmin, ang = args
     warnings.filterwarnings("ignore")
     from neurodsl.coupling import ClosedLoop
     from neurodsl.analysis.rhythm import bursts
-    if _LOOP is None:
-        _LOOP = ClosedLoop(SPEC, task="flat")
+    key = (task[0], tuple(sorted(task[1].items())))
+    if key not in _LOOPS:
+        _LOOPS[key] = ClosedLoop(SPEC, task=task[0], **task[1])
+    loop = _LOOPS[key]
     try:
-        _LOOP.set_variables(values)
+        loop.set_variables(values)
         if seed < 0:  # the unperturbed start
-            _LOOP.reset()
+            loop.reset()
         else:
-            _LOOP.reset(seed=seed, noise=0.02, neural_noise_mV=1.0)
-        res = _LOOP.run(duration, record_every=10, stop_on_fall=True, fall_height=zmin)
+            loop.reset(seed=seed, noise=0.02, neural_noise_mV=1.0)
+        res = loop.run(duration, record_every=10, stop_on_fall=True, fall_height=zmin)
         t = res.t; x = res.sensor("torso.x"); z = res.sensor("torso.z")
         p = res.sensor("torso.pitch"); r = res.sensor("torso.roll")
         bad = (z < zmin) | (np.abs(p) > ang) | (np.abs(r) > ang)
@@ -119,8 +133,9 @@ def evaluate_one(args):
         rhythm = min(1.0, min(got) / exp) * min(1.0, pf) ** 4 * step_gate ** STEP_POWER
         if PERIOD_GATE:
             rhythm *= 0.3 + 0.7 * float(np.mean(order))
-        if SPEED_TARGET > 0:  # mean speed over the time up, squared shortfall below the target
-            rhythm *= min(1.0, max(0.0, dist) / max(tend - 0.5, 1.0) / SPEED_TARGET) ** 2
+        target = SPEED_TARGET if task[0] == "flat" else min(SPEED_TARGET, TERRAIN_SPEED)
+        if target > 0:  # mean speed over the time up, squared shortfall below the target
+            rhythm *= min(1.0, max(0.0, dist) / max(tend - 0.5, 1.0) / target) ** 2
         f = (best + DIST_WEIGHT * max(0.0, dist) + 0.05 * tend) * rhythm
         return f, {"loco": best, "dist": round(dist, 3), "tend": tend, "rhythm": round(rhythm, 2), "T": round(T, 3), "pf": round(float(np.mean(order)), 2), "steps": round(step_gate, 2)}
     except Exception as e:
@@ -142,7 +157,12 @@ def main():
     ap.add_argument("--step-power", type=float, default=2.0, help="exponent of the step gate in the fitness")
     ap.add_argument("--dist-weight", type=float, default=1.0, help="weight of the distance (m) against locomotion time (s)")
     ap.add_argument("--speed-target", type=float, default=0.0, help="m/s; below it the fitness is scaled by (v/target)^2")
+    ap.add_argument("--terrain", nargs="*", default=[], help="extra tasks, each run once from the unperturbed start, e.g. slope:angle=9 step:height=0.03")
+    ap.add_argument("--terrain-speed-target", type=float, default=0.2, help="m/s; the speed target on the extra tasks")
     a = ap.parse_args()
+    global TERRAINS, TERRAIN_SPEED
+    TERRAINS = [parse_terrain(t) for t in a.terrain]
+    TERRAIN_SPEED = a.terrain_speed_target
     global SEEDS, PERIOD_GATE, STEP_GATE, STEP_POWER, DIST_WEIGHT, SPEED_TARGET
     SPEED_TARGET = a.speed_target
     STEP_GATE = a.step_gate

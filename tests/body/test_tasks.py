@@ -60,14 +60,27 @@ def test_terrain_geometry():
 
 
 @pytest.mark.parametrize("side", ["front", "right"])
-def test_pendulum_is_held_then_hits(side):
-    cat = FastCat(task="pendulum", side=side, mass=1.0, release_time=0.3)
+@pytest.mark.parametrize("ahead", [0.0, 0.5])
+def test_pendulum_is_held_then_hits(side, ahead):
+    """Held still with the string horizontal until release, then it hits the cat.  ``ahead``: the
+    impact point moved 0.5 m forward (``at``) and the cat placed there, as for a walking cat (the
+    weld once held the bob only when it hung over the world origin)."""
+    kw = {}
+    if ahead:
+        kw["at"] = [0.36 + ahead, 0.0, 0.3611] if side == "front" else [ahead, -0.105, 0.3211]
+    cat = FastCat(task="pendulum", side=side, mass=1.0, release_time=0.3, **kw)
     m, d = cat.model, cat.data
+    if ahead:
+        cat.reset()
+        d.qpos[0] += ahead  # the cat's free joint: x of the torso
+        mujoco.mj_forward(m, d)
     bob = m.geom("bob").id
     pivot = d.site_xpos[m.site("pendulum_pivot").id].copy()
+    start = d.geom_xpos[bob].copy()
     cat.set_excitation(np.full(24, 0.2))
     cat.step(250)
-    # held with the string horizontal
+    # held still with the string horizontal
+    assert np.linalg.norm(d.geom_xpos[bob] - start) < 0.002
     assert d.geom_xpos[bob][2] == pytest.approx(pivot[2], abs=0.01)
     assert np.linalg.norm(d.geom_xpos[bob] - pivot) == pytest.approx(0.5, abs=0.01)
     cat_geoms = {i for i in range(m.ngeom) if m.geom(i).name.startswith("cat/")}
