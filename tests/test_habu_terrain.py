@@ -1,0 +1,59 @@
+"""The shipped walk of networks/habu2019_cat.yaml on the paper's terrains and perturbations, with the
+flat-ground parameters unchanged (as in the paper): what docs/tuning.md, "The walking cat on the
+paper's terrains", reports — an upslope of 5°, a 15 mm step, a 5 mm lateral step, a 1 kg pendulum
+hitting the front and a 0.5 kg one hitting the right side are survived — and, to show the limits
+are real, a 30 mm step and a 9° slope are not."""
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+
+SPEC = ROOT / "networks" / "habu2019_cat.yaml"
+# the impact point where the walking cat's front end / trunk is when the bob reaches the bottom of
+# its swing (released at 1.0 s; quarter swing 0.42 s; torso x ~ 0.50 m at 1.42 s)
+FRONT = [0.86, 0.0, 0.3611]
+SIDE = [0.50, -0.105, 0.3211]
+
+
+def _run(task, duration=15.0, **opts):
+    from neurodsl.analysis.gait import gait_summary
+    from neurodsl.coupling import ClosedLoop
+
+    lp = ClosedLoop(SPEC, task=task, **opts)
+    lp.reset()
+    r = lp.run(duration, record_every=10)
+    names = ("torso.x", "torso.z", "torso.roll", "torso.pitch") + tuple(f"{g}.foot.load" for g in ("LF", "RF", "LH", "RH"))
+    return gait_summary(r.t, {n: r.sensor(n) for n in names}), r
+
+
+@pytest.fixture(scope="module")
+def flat():
+    return _run("flat")
+
+
+@pytest.mark.parametrize("task, opts", [("slope", {"angle": 5.0}), ("step", {"height": 0.015}),
+                                        ("lateral_step", {"height": 0.005})])
+def test_walks_over(task, opts):
+    s, r = _run(task, **opts)
+    assert s["fall"]["time_s"] is None, s["fall"]
+    x = r.sensor("torso.x")
+    assert x[-1] > 2.0  # well past the ramp's foot / over the step (0.5-1.1 m) / along the strip
+    assert s["gait"] == "lateral-sequence walk"
+
+
+@pytest.mark.parametrize("side, mass, at", [("front", 1.0, FRONT), ("right", 0.5, SIDE)])
+def test_survives_the_pendulum(flat, side, mass, at):
+    s, r = _run("pendulum", side=side, mass=mass, at=at)
+    assert s["fall"]["time_s"] is None, s["fall"]
+    # it did hit: the forward velocity departs from the unperturbed walk's right after the release
+    f = flat[1]
+    k = (r.t > 1.3) & (r.t < 2.5)
+    dv = np.abs(r.sensor("torso.vx")[k] - f.sensor("torso.vx")[k]).max()
+    assert dv > 0.1
+
+
+@pytest.mark.parametrize("task, opts", [("slope", {"angle": 9.0}), ("step", {"height": 0.03})])
+def test_the_limits_are_real(task, opts):
+    s, _ = _run(task, **opts)
+    assert s["fall"]["time_s"] is not None
