@@ -433,11 +433,27 @@ def main(argv: list[str] | None = None) -> None:
     except typer.Abort:
         sys.exit(130)
     except Exception as e:  # click usage errors
-        import click
-
-        if isinstance(e, click.exceptions.Exit):
+        exits, usage = _click_exceptions()
+        if isinstance(e, exits):
             sys.exit(e.exit_code)
-        if isinstance(e, click.ClickException):
+        if isinstance(e, usage):
             e.show()
             sys.exit(2)
         raise
+
+
+def _click_exceptions() -> tuple[tuple, tuple]:
+    """(Exit types, ClickException types) of click and of the copy of click that typer >= 0.29
+    vendors as ``typer._click`` (its usage errors are not ``click.ClickException``)."""
+    import click
+
+    exits, usage = [click.exceptions.Exit], [click.ClickException]
+    try:
+        from typer._click import exceptions as tce
+    except ImportError:
+        pass
+    else:
+        usage.append(tce.ClickException)
+        if hasattr(tce, "Exit"):
+            exits.append(tce.Exit)
+    return tuple(exits), tuple(usage)

@@ -51,3 +51,12 @@ def test_sweep_runs_batched(tmp_path):
     rows = json.loads(r.stdout)
     assert rows[0]["period_ms"] > rows[1]["period_ms"]
     assert (tmp_path / "sweep.png").exists()
+
+
+def test_usage_errors_exit_2_without_traceback():
+    """Unknown options and missing arguments (click's usage errors, also as vendored by typer >= 0.29)."""
+    for args in (("run", "networks/habu2019_cat.yaml", "--bogus"), ("summary",),
+                 ("body", "bodies/cat.yaml", "--duration", "1")):
+        r = run(*args)
+        assert r.returncode == 2, (args, r.stderr)
+        assert "Traceback" not in r.stderr and ("No such option" in r.stderr or "Missing argument" in r.stderr), r.stderr

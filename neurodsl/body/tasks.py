@@ -167,13 +167,12 @@ class CatTask(composer.Task):
         r = float(p["radius"])
         h0 = self.spec.torso.height
         if p["at"] is not None:
-            at = p["at"]
-            if isinstance(at, str) or not hasattr(at, "__len__") or len(at) != 3:
-                raise SpecError(f"pendulum 'at' must be three numbers [x, y, z] (m), not {at!r}")
             try:
-                at = [float(v) for v in at]
+                at = [float(v) for v in p["at"]] if not isinstance(p["at"], str) else []
             except (TypeError, ValueError):
-                raise SpecError(f"pendulum 'at' must be three numbers [x, y, z] (m), not {at!r}") from None
+                at = []
+            if len(at) != 3:
+                raise SpecError(f"pendulum 'at' must be three numbers [x, y, z] (m), not {p['at']!r}")
         elif side == "front":
             front = max(_geom_extent_x(g) for g in self.spec.torso.geoms)
             at = [front + r + 0.005, 0.0, h0 + 0.06]
