@@ -387,6 +387,14 @@ class ClosedLoop:
             cat.step()
             self._k += 1
 
+    def current_outputs(self) -> np.ndarray:
+        """The output of every population at the current state (a fresh array; index
+        ``self.cn.index[name]``), as :meth:`run` records them."""
+        out = np.empty_like(self.out)
+        FB, IB, meta = self.cn.net_args[:3]
+        self.cn.kernels.outputs_member(self.t_ms, self.Y[0], 0, FB, IB, meta, out)
+        return out
+
     def run(self, duration_s: float, record_every: int = 1, progress: bool = False,
             stop_on_fall: bool = False, fall_height: float | None = None,
             frame: Any = None, frame_every: int = 33) -> LoopResult:

@@ -28,7 +28,7 @@ from typing import Any, Optional
 
 import numpy as np
 
-from .fitness import combine, fall_floor, loop_terms, period_error
+from .fitness import combine, fall_floor, gate_populations, gate_terms, loop_terms, period_error
 
 __all__ = ["EvalJob", "Outcome", "evaluate_chunk", "job_from_problem"]
 
@@ -155,11 +155,21 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
     every = int(task.record_every)
     nsteps = int(round(task.duration * 1000.0 / loop.dt_ms))
     nrec = nsteps // every + 1
+    gates = getattr(fit, "gates", None)
+    if gates is not None:  # the gates read CPG outputs and foot loads as well
+        gpops = gate_populations(gates)
+        gidx = np.array([loop.cn.index[p] for p in gpops], dtype=np.int64)
+        legs = [leg for leg in ("LF", "RF", "LH", "RH") if f"{leg}.foot.load" in names]
+        lcols = np.array([names.index(f"{leg}.foot.load") for leg in legs], dtype=np.int64)
+        gbuf = np.empty((nrec, len(gidx)))
+        lbuf = np.empty((nrec, len(lcols)))
     buf = np.empty((nrec, 4))
     power = np.zeros(nrec) if want_power else None
     s = np.empty(cat.n_sensors)
     cat.read_sensors(s)
     buf[0] = s[cols]
+    if gates is not None:
+        gbuf[0], lbuf[0] = loop.current_outputs()[gidx], s[lcols]
     ts = np.arange(nrec) * every * loop.dt_ms / 1000.0
     k0 = max(1, int(round(0.5 / (every * loop.dt_ms / 1000.0))))
     check_every = max(1, int(round(0.1 / (every * loop.dt_ms / 1000.0))))
@@ -167,7 +177,7 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
     z_ref = None
     # mode from_start with no other term: once a window is too slow the fitness is settled
     loco = fit.locomotion_time
-    only_loco = loco is not None and all(getattr(fit, k) is None for k in ("survival", "target_speed", "distance",
+    only_loco = loco is not None and all(getattr(fit, k) is None for k in ("survival", "target_speed", "distance", "gates",
                                                                          "roll", "cost_of_transport", "period"))
     stop_slow = early_stop and only_loco and loco.mode == "from_start"
     if stop_slow:
@@ -177,6 +187,8 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
         loop.step(every)
         cat.read_sensors(s)
         buf[r] = s[cols]
+        if gates is not None:
+            gbuf[r], lbuf[r] = loop.current_outputs()[gidx], s[lcols]
         if want_power:
             power[r] = float(np.sum(np.abs(s[fcols] * s[vcols])))
         if r == k0:
@@ -191,8 +203,13 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
             if (buf[r - 1, 0] - buf[r - 1 - lag, 0]) / (ts[r - 1] - ts[r - 1 - lag]) < loco.min_speed:
                 break
     b = buf[:r]
-    return loop_terms(ts[:r], b[:, 0], b[:, 1], b[:, 2], b[:, 3], fit, task,
-                      None if power is None else power[:r], mass=cat.mass)
+    terms = loop_terms(ts[:r], b[:, 0], b[:, 1], b[:, 2], b[:, 3], fit, task,
+                       None if power is None else power[:r], mass=cat.mass)
+    if gates is not None:
+        terms.update(gate_terms(ts[:r], {p: gbuf[:r, i] for i, p in enumerate(gpops)},
+                                {leg: lbuf[:r, i] for i, leg in enumerate(legs)}, terms["t_end_s"],
+                                terms["speed_mps"], gates, cat.mass * 9.81))
+    return terms
 
 
 def _eval_network(cn, job, X, task, fit) -> list[Outcome]:

@@ -23,13 +23,21 @@ with every weight ≥ 0 and only the terms the tuning spec names:
   sampled every record step, Δx the forward distance, ≥ 1 mm).
 * **period** (``network`` task) ``|T − T*| / T*``, T the mean interval between burst onsets of
   ``population`` after ``transient``; no rhythm (fewer than 3 bursts) counts as an error of 1.
+
+**Gates** (``fitness.gates``, body tasks) multiply the sum, which is then taken as ≥ 0 (so only the
+additive terms — locomotion_time, survival, distance — may be combined with them).  Each is a
+factor in [0, 1] that is 1 when the run does what a walk should (:func:`gate_terms`):
+``rhythm`` (the CPG keeps bursting in every leg), ``period`` (its cycle within [min, max]),
+``phase_order`` (PF phases sw → td → st → lo), ``single_stance`` (one stance per CPG cycle) and
+``speed`` (mean speed up to a target).  They are what made the walking search of docs/tuning.md work:
+without them a search rewards a silent CPG on a cat tipping forward, a bound or a gallop.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["fall_time", "locomotion_time", "loop_terms", "combine", "period_error"]
+__all__ = ["fall_time", "locomotion_time", "loop_terms", "combine", "period_error", "gate_terms", "gate_populations"]
 
 G = 9.81
 
@@ -132,8 +140,85 @@ def period_error(t_ms, out, target_s: float, transient_s: float) -> float:
     return float(abs(np.mean(np.diff(on)) - target_s) / target_s)
 
 
+def gate_populations(gates) -> list[str]:
+    """The network populations whose traces :func:`gate_terms` needs."""
+    from .spec import RhythmGate
+
+    rh = gates.rhythm or RhythmGate()
+    names = []
+    if any(g is not None for g in (gates.rhythm, gates.period, gates.phase_order, gates.single_stance)):
+        names += [rh.population.replace("{leg}", leg) for leg in rh.legs]
+    if gates.phase_order is not None:
+        names += [f"{leg}.{p}" for leg in rh.legs for p in ("PFsw", "PFtd", "PFst", "PFlo")]
+    return list(dict.fromkeys(names))
+
+
+def gate_terms(t, traces: dict, loads: dict, t_end: float, speed: float, gates, body_weight: float) -> dict:
+    """The gates of one closed-loop run: ``gate_<name>`` per gate in the spec, their product
+    ``gates``, and ``cpg_period_s`` (mean burst period over the legs; None without a rhythm).
+
+    ``t`` in s; ``traces``: population → output trace (:func:`gate_populations`); ``loads``: leg →
+    foot normal force (N); only samples up to ``t_end`` (the fall or the end) count."""
+    from ..analysis.gait import footfalls
+    from ..analysis.loop import pf_phase_order
+    from ..analysis.rhythm import bursts
+    from .spec import RhythmGate
+
+    t = np.asarray(t, float)
+    k = t <= t_end + 1e-12
+    tt = t[k]
+    rh = gates.rhythm or RhythmGate()
+    out: dict = {}
+    g = 1.0
+    cycles, periods = {}, []
+    if gate_populations(gates):
+        kk = tt >= tt[0] + rh.transient
+        for leg in rh.legs:
+            tr = np.asarray(traces[rh.population.replace("{leg}", leg)], float)[k]
+            on = np.array([b.onset for b in bursts(tt[kk] * 1000.0, tr[kk])]) / 1000.0 if kk.sum() > 2 else np.zeros(0)
+            cycles[leg] = int(on.size)
+            if on.size >= 3:
+                periods.append(float(np.mean(np.diff(on))))
+    T = float(np.mean(periods)) if len(periods) == len(rh.legs) else None
+    out["cpg_period_s"] = T
+    if gates.rhythm is not None:
+        expected = max(1.0, (t_end - rh.transient) / min(T if T is not None else np.inf, rh.max_period) - 1.0)
+        out["gate_rhythm"] = min(1.0, min(cycles.values()) / expected)
+    if gates.period is not None:
+        p = gates.period
+        if T is None:
+            out["gate_period"] = 0.0
+        else:
+            out["gate_period"] = (T / p.min if T < p.min else (p.max / T if T > p.max else 1.0)) ** p.power
+    if gates.phase_order is not None:
+        names = [n for n in traces]
+        arr = np.column_stack([np.asarray(traces[n], float)[k] for n in names])
+        fr = []
+        for leg in rh.legs:
+            po = pf_phase_order(tt, arr, names, leg, rh.transient) or {}
+            fr.append(po.get("fraction_in_order") or 0.0)
+        f = gates.phase_order.floor
+        out["gate_phase_order"] = f + (1.0 - f) * float(np.mean(fr))
+    if gates.single_stance is not None:
+        ss = gates.single_stance
+        thr = ss.load_threshold * body_weight
+        ff = footfalls(tt, {leg: np.asarray(loads[leg], float)[k] > thr for leg in loads}, ss.min_duration)
+        per_leg = []
+        for leg in rh.legs:
+            n = int(np.sum(ff.touchdown[leg] >= tt[0] + rh.transient)) if leg in ff.touchdown else 0
+            per_leg.append(min(1.0, ss.tolerance * max(cycles.get(leg, 0), 1) / max(n, 1)))
+        out["gate_single_stance"] = float(np.mean(per_leg)) ** ss.power
+    if gates.speed is not None:
+        out["gate_speed"] = min(1.0, max(0.0, speed) / gates.speed.target) ** gates.speed.power
+    for key, v in out.items():
+        if key.startswith("gate_"):
+            g *= v
+    out["gates"] = float(g)
+    return out
+
+
 def combine(terms: dict, fitness) -> float:
-    """The weighted fitness from raw terms."""
+    """The weighted fitness from raw terms (times the gates, if any)."""
     f = 0.0
     if fitness.locomotion_time is not None:
         f += fitness.locomotion_time.weight * terms["locomotion_time"]
@@ -149,4 +234,6 @@ def combine(terms: dict, fitness) -> float:
         f -= fitness.cost_of_transport.weight * terms["cost_of_transport"]
     if fitness.period is not None:
         f -= fitness.period.weight * terms["period"]
+    if getattr(fitness, "gates", None) is not None:
+        f = max(0.0, f) * terms["gates"]
     return float(f)

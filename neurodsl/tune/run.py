@@ -9,6 +9,7 @@ Output directory::
                         spec text, names and bounds, package versions
     history.json/.csv   best / mean / best-so-far / failures / wall time per generation
     best.yaml           the best variable values (``variables:`` mapping; fixed overrides included)
+    best_terms.json     the best candidate's raw fitness terms per seed (gates included)
     failures.jsonl      one line per failed evaluation (generation, index, parameters, error)
     fitness.png         fitness per generation (:func:`neurodsl.tune.plot.plot_tuning`)
 
@@ -259,6 +260,7 @@ def _loop(problem: TuneProblem, opt: Optimizer, out: Path, G: int, history: list
             _write_history(out, history)
             if opt.best_x is not None:
                 write_best(out, problem, opt.best_x, opt.best_f, g)
+                _write_best_terms(out, outcomes, f, opt.best_f, g)
             if bar is not None:
                 bar.update(task_id, completed=opt.generation,
                            info=f"best {_fmt(row['best_so_far'])}  mean {_fmt(row['mean'])}  failed {len(failed)}")
@@ -324,6 +326,20 @@ def write_best(out: Path, problem: TuneProblem, x, fitness: float, generation: i
     p = Path(out) / "best.yaml"
     _atomic_write(p, ("\n".join(lines) + "\n").encode())
     return p
+
+
+def _write_best_terms(out: Path, outcomes, f, best_f: float, generation: int) -> None:
+    """``best_terms.json``: the raw fitness terms (per seed; gates included) of the best candidate,
+    when this generation evaluated it (an elite carried over keeps the file it had)."""
+    ok = np.isfinite(f)
+    if not ok.any():
+        return
+    i = int(np.argmax(np.where(ok, f, -np.inf)))
+    o = outcomes[i]
+    if o is None or o.fitness != best_f:
+        return
+    doc = {"generation": generation, "fitness": o.fitness, "terms": o.terms}
+    _atomic_write(Path(out) / "best_terms.json", json.dumps(doc, indent=1, default=float).encode())
 
 
 def _values(values) -> dict[str, float]:

@@ -165,6 +165,58 @@ class PeriodTerm(_Strict):
     transient: Seconds = Field(1.0, ge=0)
 
 
+class RhythmGate(_Strict):
+    """Fraction of the expected bursts of ``population`` (``{leg}`` is replaced by each leg) in the
+    leg with the fewest: (t_up − transient) / min(T, max_period) − 1 bursts are expected."""
+
+    population: str = "{leg}.RG-F"
+    legs: list[str] = Field(default_factory=lambda: ["LF", "RF", "LH", "RH"], min_length=1)
+    transient: Seconds = Field(1.0, ge=0)
+    max_period: Seconds = Field(0.8, gt=0, description="a slower rhythm is expected to burst at this period")
+
+
+class PeriodGate(_Strict):
+    """1 for a mean burst period of the rhythm gate's population in [min, max], else (T/min)^power
+    or (max/T)^power."""
+
+    min: Seconds = Field(gt=0)
+    max: Seconds = Field(gt=0)
+    power: float = Field(4.0, ge=0)
+
+
+class PhaseOrderGate(_Strict):
+    """floor + (1 − floor) × the fraction of cycles whose PF neurons (``{leg}.PFsw``, PFtd, PFst,
+    PFlo) burst in the order sw → td → st → lo (:func:`neurodsl.analysis.loop.pf_phase_order`)."""
+
+    floor: Fraction = Field(0.3, ge=0, le=1)
+
+
+class SingleStanceGate(_Strict):
+    """(mean over the legs of min(1, tolerance × CPG cycles / stances))^power: one stance per CPG
+    cycle; stances from the foot load as in the gait analysis (gaps shorter than ``min_duration``
+    merged)."""
+
+    power: float = Field(4.0, ge=0)
+    tolerance: float = Field(1.15, ge=1.0)
+    load_threshold: float = Field(0.02, gt=0, lt=1, description="fraction of body weight")
+    min_duration: Seconds = Field(0.03, ge=0)
+
+
+class SpeedGate(_Strict):
+    """min(1, v̄ / target)^power, v̄ the mean forward speed from ``settle`` to the fall or the end."""
+
+    target: Speed = Field(gt=0)
+    power: float = Field(2.0, ge=0)
+
+
+class GatesSpec(_Strict):
+    rhythm: Optional[RhythmGate] = None
+    period: Optional[PeriodGate] = None
+    phase_order: Optional[PhaseOrderGate] = None
+    single_stance: Optional[SingleStanceGate] = None
+    speed: Optional[SpeedGate] = None
+
+
 class FitnessSpec(_Strict):
     locomotion_time: Optional[LocomotionTerm] = None
     survival: Optional[SurvivalTerm] = None
@@ -173,6 +225,11 @@ class FitnessSpec(_Strict):
     roll: Optional[RollTerm] = None
     cost_of_transport: Optional[CotTerm] = None
     period: Optional[PeriodTerm] = None
+    gates: Optional[GatesSpec] = Field(None, description="factors in [0, 1] that multiply the sum of the terms")
+
+
+#: the terms that only add to the fitness (gates may multiply only these)
+ADDITIVE_TERMS = ("locomotion_time", "survival", "distance")
 
 
 class TuneSpec(_Strict):
@@ -230,10 +287,10 @@ class TuneProblem:
     @property
     def fitness(self) -> FitnessSpec:
         f = self.spec.fitness
-        if f is None or not any(getattr(f, k) is not None for k in FitnessSpec.model_fields):
+        if f is None or not any(getattr(f, k) is not None for k in FitnessSpec.model_fields if k != "gates"):
             if self.spec.task.name == NETWORK_TASK:
                 raise SpecError(f"{self.file}: fitness: the 'network' task needs a fitness term (period)")
-            return FitnessSpec(locomotion_time=LocomotionTerm())
+            return FitnessSpec(locomotion_time=LocomotionTerm(), gates=f.gates if f is not None else None)
         return f
 
     def as_variables(self, x: np.ndarray) -> dict[str, float]:
@@ -342,6 +399,8 @@ def _resolve(doc: Document, text: str, base: Path) -> TuneProblem:
                        f"'{fit.period.population}'" + did_you_mean(fit.period.population, net.populations)))
     if fit is not None and fit.period is not None and spec.task.name != NETWORK_TASK:
         c.add(src.diag(("fitness", "period"), "the period term needs the 'network' task", key=True))
+    if fit is not None and fit.gates is not None:
+        _check_gates(fit, spec.task.name, net, src, c)
     if not chosen and not c.has_errors:
         c.add(src.diag(("parameters",), "no parameter to tune (patterns and 'all' take only variables that "
                        "declare both min and max)"))
@@ -351,6 +410,37 @@ def _resolve(doc: Document, text: str, base: Path) -> TuneProblem:
     hi = np.array([chosen[n][1] for n in names])
     x0 = np.array([chosen[n][2] for n in names])
     return TuneProblem(spec, src.file, text, str(net_path), names, lo, hi, x0, fixed, c.warnings, str(base))
+
+
+def _check_gates(fit: FitnessSpec, task: str, net, src, c: Collector) -> None:
+    g = fit.gates
+    if task == NETWORK_TASK:
+        c.add(src.diag(("fitness", "gates"), "gates need a body task (they read the CPG and the feet of a closed-loop run)",
+                       key=True))
+        return
+    for k in FitnessSpec.model_fields:
+        if k != "gates" and k not in ADDITIVE_TERMS and getattr(fit, k) is not None:
+            c.add(src.diag(("fitness", k), f"'{k}' subtracts from the fitness, and gates multiply it (a gate < 1 "
+                           f"would shrink the penalty); with gates use only {', '.join(ADDITIVE_TERMS)}", key=True))
+    if g.period is not None and g.period.min >= g.period.max:
+        c.add(src.diag(("fitness", "gates", "period"), f"min ({g.period.min:g} s) must be below max ({g.period.max:g} s)"))
+    rh = g.rhythm or RhythmGate()
+    if any(x is not None for x in (g.rhythm, g.period, g.phase_order, g.single_stance)):
+        for leg in rh.legs:
+            name = rh.population.replace("{leg}", leg)
+            if name not in net.populations:
+                where = ("fitness", "gates", "rhythm", "population" if g.rhythm is not None else "")
+                c.add(src.diag(tuple(x for x in where if x) if g.rhythm is not None else ("fitness", "gates"),
+                               f"the network has no population '{name}' (rhythm population '{rh.population}', leg "
+                               f"'{leg}')" + did_you_mean(name, net.populations)))
+                break
+    if g.phase_order is not None:
+        for leg in rh.legs:
+            missing = [f"{leg}.{p}" for p in ("PFsw", "PFtd", "PFst", "PFlo") if f"{leg}.{p}" not in net.populations]
+            if missing:
+                c.add(src.diag(("fitness", "gates", "phase_order"), f"the phase-order gate needs one PF neuron per "
+                               f"phase; the network has no '{missing[0]}'", key=True))
+                break
 
 
 def _bounds(name, bound, var, value, path, src, c: Collector, quiet: bool):

@@ -1,0 +1,174 @@
+"""Fitness gates: synthetic CPG bursts and footfalls with known answers, the spec's checks, and the
+three gaits of docs/tuning.md scored through the product (walk > gallop > bound)."""
+
+import json
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from neurodsl.errors import SpecError
+from neurodsl.tune.fitness import combine, gate_populations, gate_terms
+from neurodsl.tune.spec import (FitnessSpec, GatesSpec, LocomotionTerm, PeriodGate, PhaseOrderGate, RhythmGate,
+                                SingleStanceGate, SpeedGate, load_tune_text)
+
+LEGS = ("LF", "RF", "LH", "RH")
+PF = ("PFsw", "PFtd", "PFst", "PFlo")
+
+
+def _square(t, period, on, off, phase=0.0):
+    """1 during [on, off) of each cycle (fractions of the period), else 0."""
+    ph = ((t / period) + phase) % 1.0
+    return ((ph >= on) & (ph < off)).astype(float)
+
+
+def _run(period=0.5, duration=10.0, stances_per_cycle=1, pf_order=PF, silent_leg=None, dt=0.01):
+    t = np.arange(0.0, duration + 1e-9, dt)
+    traces, loads = {}, {}
+    for i, leg in enumerate(LEGS):
+        ph = 0.25 * i
+        traces[f"{leg}.RG-F"] = 0.0 * t if leg == silent_leg else _square(t, period, 0.0, 0.4, ph)
+        for j, p in enumerate(pf_order):  # one quarter-cycle burst each, in the given order
+            traces[f"{leg}.{p}"] = _square(t, period, 0.25 * j, 0.25 * j + 0.2, ph + 0.02)
+        if stances_per_cycle == 1:
+            loads[leg] = 20.0 * _square(t, period, 0.45, 0.95, ph)
+        else:  # two stances per CPG cycle, 0.1 cycles apart (a bounce, not chatter)
+            loads[leg] = 20.0 * (_square(t, period, 0.45, 0.65, ph) + _square(t, period, 0.75, 0.95, ph))
+    return t, traces, loads
+
+
+ALL = GatesSpec(rhythm=RhythmGate(), period=PeriodGate(min=0.45, max=0.8), phase_order=PhaseOrderGate(),
+                single_stance=SingleStanceGate(), speed=SpeedGate(target=0.4))
+
+
+def test_a_walk_passes_every_gate():
+    t, tr, ld = _run()
+    g = gate_terms(t, tr, ld, 10.0, 0.45, ALL, 58.86)
+    assert g["cpg_period_s"] == pytest.approx(0.5, abs=0.01)
+    for k in ("gate_rhythm", "gate_period", "gate_single_stance", "gate_speed"):
+        assert g[k] == pytest.approx(1.0), k
+    assert g["gate_phase_order"] > 0.95
+    assert g["gates"] == pytest.approx(np.prod([g[k] for k in g if k.startswith("gate_")]))
+
+
+def test_each_gate_catches_its_failure():
+    # too fast a rhythm: (T/min)^4
+    t, tr, ld = _run(period=0.3)
+    assert gate_terms(t, tr, ld, 10.0, 0.45, ALL, 58.86)["gate_period"] == pytest.approx((0.3 / 0.45) ** 4, rel=0.03)
+    # a silent leg: no bursts there, the rhythm gate is 0 (and the period unknown: 0)
+    t, tr, ld = _run(silent_leg="LH")
+    g = gate_terms(t, tr, ld, 10.0, 0.45, ALL, 58.86)
+    assert g["gate_rhythm"] == 0.0 and g["gate_period"] == 0.0 and g["cpg_period_s"] is None
+    # a run that ends early (a fall at 4 s) is expected to burst only until then
+    t, tr, ld = _run()
+    assert gate_terms(t, tr, ld, 4.0, 0.45, ALL, 58.86)["gate_rhythm"] == pytest.approx(1.0)
+    # PF neurons out of order: st before td
+    t, tr, ld = _run(pf_order=("PFsw", "PFst", "PFtd", "PFlo"))
+    assert gate_terms(t, tr, ld, 10.0, 0.45, ALL, 58.86)["gate_phase_order"] == pytest.approx(0.3, abs=0.02)
+    # two stances per cycle: per leg 1.15 x cycles / stances = 0.575, to the 4th power
+    t, tr, ld = _run(stances_per_cycle=2)
+    # (burst and touchdown counts may differ by one at the ends of the 9 s window)
+    assert gate_terms(t, tr, ld, 10.0, 0.45, ALL, 58.86)["gate_single_stance"] == pytest.approx(0.575 ** 4, rel=0.12)
+    # too slow: (v/target)^2
+    t, tr, ld = _run()
+    assert gate_terms(t, tr, ld, 10.0, 0.2, ALL, 58.86)["gate_speed"] == pytest.approx(0.25)
+
+
+def test_contact_chatter_is_not_a_second_stance():
+    t, tr, ld = _run(dt=0.001)
+    for leg in LEGS:  # 10 ms off the ground in the middle of every stance
+        ph = (t / 0.5 + 0.25 * LEGS.index(leg)) % 1.0
+        ld[leg][(ph >= 0.70) & (ph < 0.72)] = 0.0
+    g = gate_terms(t, tr, ld, 10.0, 0.45, GatesSpec(single_stance=SingleStanceGate()), 58.86)
+    assert g["gate_single_stance"] == pytest.approx(1.0)
+
+
+def test_gates_multiply_the_sum_which_stays_non_negative():
+    fit = FitnessSpec(locomotion_time=LocomotionTerm(), gates=GatesSpec(speed=SpeedGate(target=0.4)))
+    assert combine({"locomotion_time": 8.0, "gates": 0.5}, fit) == pytest.approx(4.0)
+    fit = FitnessSpec(distance={"weight": 1.0}, gates=GatesSpec(speed=SpeedGate(target=0.4)))
+    assert combine({"distance_m": -1.0, "gates": 0.5}, fit) == 0.0
+
+
+def test_populations_the_gates_read():
+    assert gate_populations(GatesSpec(speed=SpeedGate(target=0.4))) == []
+    assert gate_populations(GatesSpec(rhythm=RhythmGate(legs=["LF"]))) == ["LF.RG-F"]
+    assert gate_populations(GatesSpec(phase_order=PhaseOrderGate())) == (
+        [f"{leg}.RG-F" for leg in LEGS] + [f"{leg}.{p}" for leg in LEGS for p in PF])
+
+
+BASE = """neurodsl_tune: 1
+network: {net}
+parameters: [d]
+task: {{name: {task}, duration: 2 s}}
+fitness:
+{fitness}
+"""
+
+
+def _spec(fitness, task="flat", net="networks/habu2019_cat.yaml"):
+    return load_tune_text(BASE.format(net=net, task=task, fitness=fitness), "t.yaml", base=ROOT)
+
+
+def test_spec_checks_located():
+    with pytest.raises(SpecError, match=r"t.yaml:\d+:\d+: fitness.target_speed: 'target_speed' subtracts"):
+        _spec("  locomotion_time: {weight: 1}\n  target_speed: {target: 0.4}\n  gates: {speed: {target: 0.4}}")
+    with pytest.raises(SpecError, match=r"no population 'LF.RG-X'.*did you mean 'LF.RG-F'"):
+        _spec("  locomotion_time: {weight: 1}\n  gates: {rhythm: {population: '{leg}.RG-X'}}")
+    with pytest.raises(SpecError, match="min .* must be below max"):
+        _spec("  locomotion_time: {weight: 1}\n  gates: {period: {min: 0.8 s, max: 0.5 s}}")
+    with pytest.raises(SpecError, match="phase-order gate needs one PF neuron per phase"):
+        _spec("  locomotion_time: {weight: 1}\n  gates: {phase_order: {}}", net="networks/markin2016_cat.yaml")
+    with pytest.raises(SpecError, match="gates need a body task"):
+        _spec("  period: {target: 1 s}\n  gates: {speed: {target: 0.4}}", task="network",
+              net="networks/markin2010_single_joint.yaml")
+    # gates alone: the paper's locomotion time is the sum they multiply
+    p = _spec("  gates: {speed: {target: 0.4 m/s}}")
+    assert p.fitness.locomotion_time is not None and p.fitness.gates.speed.target == pytest.approx(0.4)
+
+
+@pytest.fixture(scope="module")
+def gated():
+    from dataclasses import replace
+
+    from neurodsl.tune import job_from_problem, load_tune_spec
+
+    p = load_tune_spec(ROOT / "tunes" / "habu_walk_gated.yaml")
+    job = job_from_problem(p)
+    return p, replace(job, evaluation=dict(job.evaluation, seeds=[0]))
+
+
+def test_the_product_scores_the_three_gaits(gated):
+    """The shipped walk passes the gates; the gallop (two fore stances per cycle) and the bound
+    (0.24 s cycle, PF order lost) do not — through neurodsl.tune's own evaluation."""
+    import neurodsl as nd
+    from neurodsl.tune import evaluate_chunk
+    from neurodsl.varfile import load_variables
+
+    p, job = gated
+    cur = nd.load_network(ROOT / "networks" / "habu2019_cat.yaml").variable_values()
+    sets = {"walk": cur, "bound": {**cur, **load_variables(ROOT / "networks" / "habu2019_cat.bound.yaml")},
+            "gallop": {**cur, **json.loads((ROOT / "scripts" / "walk_search" / "start_gallop.json").read_text())["values"]}}
+    X = np.array([[v[n] for n in p.names] for v in sets.values()])
+    walk, bound, gallop = evaluate_chunk(job, X)
+    w, b, g = walk.terms[0], bound.terms[0], gallop.terms[0]
+    assert w["gates"] > 0.9 and w["speed_mps"] > 0.4
+    assert g["gate_single_stance"] < 0.5 and g["gate_period"] == 1.0 and g["speed_mps"] > 0.5
+    assert b["gate_period"] < 0.1 and b["gate_phase_order"] < 0.35
+    assert walk.fitness > gallop.fitness > bound.fitness
+
+
+def test_a_gated_tuning_run_writes_the_best_terms(tmp_path):
+    """neurodsl tune with gates: the best candidate's per-seed terms, gates included, in best_terms.json."""
+    from neurodsl.tune import load_tune_text, run_tuning
+
+    spec = BASE.format(net="networks/habu2019_cat.yaml", task="flat", fitness=(
+        "  locomotion_time: {weight: 1}\n  survival: {weight: 0.1}\n"
+        "  gates: {rhythm: {}, speed: {target: 0.4 m/s}, single_stance: {}}"))
+    spec = spec.replace("parameters: [d]", "parameters: {d: [1.9, 2.1]}\noptimizer: {method: ga, population: 3, generations: 1, seed: 0}")
+    res = run_tuning(load_tune_text(spec, "t.yaml", base=ROOT), tmp_path / "run", workers=1, progress=False, plot=False)
+    doc = json.loads((tmp_path / "run" / "best_terms.json").read_text())
+    assert doc["fitness"] == pytest.approx(res.best_fitness)
+    t = doc["terms"][0]
+    assert {"gate_rhythm", "gate_speed", "gate_single_stance", "gates", "cpg_period_s", "locomotion_time"} <= set(t)
+    assert t["gates"] == pytest.approx(t["gate_rhythm"] * t["gate_speed"] * t["gate_single_stance"])
