@@ -27,17 +27,17 @@ description: >-
 
 variables:
   # descending drive and its gains
-  d: {value: 1.990536360745074, min: 1.0, max: 3.0, description: tonic descending drive (paper d = 2.05)}
-  c_rgf: {value: 0.10379955475662912, min: 0.0, max: 0.2}
-  c_rge: {value: 0.08970036010294942, min: 0.0, max: 0.2}
+  d: {value: 1.9250618895055416, min: 1.0, max: 3.0, description: tonic descending drive (paper d = 2.05)}
+  c_rgf: {value: 0.11525726667735599, min: 0.0, max: 0.2}
+  c_rge: {value: 0.09468748569397889, min: 0.0, max: 0.2}
   c_pf: {value: 0.15, min: 0.0, max: 0.5}
   # RG half-centre
-  tau_rg: {value: 461.1122459138578, min: 100, max: 800, description: RG tau_h max (ms)}
-  w_rg_in: {value: 0.5578956053070547, min: 0.1, max: 1.0}
-  w_in_rg: {value: 1.248580076382872, min: 0.5, max: 4.0}
+  tau_rg: {value: 474.83432968494054, min: 100, max: 800, description: RG tau_h max (ms)}
+  w_rg_in: {value: 0.517767382742822, min: 0.1, max: 1.0}
+  w_in_rg: {value: 1.3585579079683905, min: 0.5, max: 4.0}
   # inter-CPG inhibition (RG-F -> In-F -| RG-F of the neighbours)
-  alpha: {value: 0.39654835991953163, min: 0.0, max: 2.0, description: contralateral}
-  beta: {value: 0.005279049090673989, min: 0.0, max: 2.0, description: ipsilateral}
+  alpha: {value: 0.4072740199120803, min: 0.0, max: 2.0, description: contralateral}
+  beta: {value: 0.0007227768051715163, min: 0.0, max: 2.0, description: ipsilateral}
   # PF part (RG -> PF, PF -> In, In -| PF, slow PF membrane)
   pf_rg_sw: {value: 0.7, min: 0.1, max: 2.0}
   pf_rg_td: {value: 0.5, min: 0.1, max: 2.0}
@@ -57,80 +57,80 @@ variables:
   g_nap_slow: {value: 0.0, min: 0.0, max: 3.0, description: NaP conductance of PFtd and PFlo (nS)}
   c_pf_slow: {value: 0.0, min: 0.0, max: 0.5, description: drive gain of PFtd and PFlo}
   # PF -> Mn synergies, fore and hind
-  f_sw1: 1.158445325171078
-  f_sw4: 3.689487870797707
-  f_td3: 2.3698163308372098
-  f_td5: 3.0477480850812366
-  f_td6: 2.045904091374531
-  f_st2: 3.9995540817240096
-  f_st3: 3.927807211583577
-  f_st6: 3.997521607509649
-  f_lo2: 2.871218273252157
-  f_lo4: 0.7420039536762126
-  f_lo5: 0.02126369774886872
-  f_lo6: 3.820788145477837
-  h_sw1: 3.567312293483452
-  h_sw4: 3.201499096090839
-  h_td3: 3.9346550633054176
-  h_td5: 3.263372466879084
-  h_td6: 3.3170394241515075
-  h_st2: 3.1719045280081763
-  h_st3: 2.047810087197117
-  h_st6: 0.7806556254433803
-  h_lo2: 2.7955640052000614
-  h_lo4: 2.664813385565492
-  h_lo5: 3.6399605837896685
-  h_lo6: 2.3508029310641922
+  f_sw1: 0.7498680752838095
+  f_sw4: 3.8225860400800604
+  f_td3: 2.252825202667805
+  f_td5: 2.9855664309139813
+  f_td6: 2.446431856316938
+  f_st2: 3.999996475032918
+  f_st3: 3.9777249420432463
+  f_st6: 3.9989609428761104
+  f_lo2: 2.980311029041049
+  f_lo4: 0.8080416869632738
+  f_lo5: 0.13862030341774917
+  f_lo6: 3.5817858347025275
+  h_sw1: 3.51054425217663
+  h_sw4: 3.1048447305780122
+  h_td3: 3.6999540167172595
+  h_td5: 3.158421812174258
+  h_td6: 3.372805030337673
+  h_st2: 3.3771990353616475
+  h_st3: 2.0720345924470234
+  h_st6: 0.9836195805833481
+  h_lo2: 2.4688958974093738
+  h_lo4: 2.7102323998666393
+  h_lo5: 3.8678365221152653
+  h_lo6: 2.2270653576192645
   # feedback
-  w_Ia: {value: 0.3883137771994167, min: 0.0, max: 1.0, description: Ia -> Inab-E (0 in the suspended stage)}
-  w_inab: 0.28237109606683913
+  w_Ia: {value: 0.3378334049997878, min: 0.0, max: 1.0, description: Ia -> Inab-E (0 in the suspended stage)}
+  w_inab: 0.19623892629879428
   w_pfst_inab: 0.3
-  w_load: {value: 0.31977058425849725, min: 0.0, max: 5.0, description: leg load -| RG-F per body weight}
+  w_load: {value: 0.3470150463032991, min: 0.0, max: 5.0, description: leg load -| RG-F per body weight}
   F_load_th: {value: 2.0, description: leg load above which Ia passes (N)}
   # muscles: passive element (paper eq. 4) and output gain (eq. 1)
   k_stiff: {value: 0.05, min: 0.0, max: 0.5, description: passive stiffness gain of every muscle}
   l_eq: {value: 0.95, min: 0.7, max: 1.3, description: passive equilibrium length (l/L_opt)}
   lam: {value: 1.0, min: 0.3, max: 2.0, description: muscle output gain lambda}
-  k1: {value: 0.026179822717239454, min: 0.005, max: 0.1, description: "width of the passive element's knee (l/L_opt), all muscles"}
+  k1: {value: 0.029948162769520805, min: 0.005, max: 0.1, description: "width of the passive element's knee (l/L_opt), all muscles"}
   # per muscle (default: the common values above)
-  ks_BRC: {value: 0.2619698194397431, min: 0.0, max: 0.5}
-  leq_BRC: {value: 0.9164756470332485, min: 0.7, max: 1.3}
-  ks_SVT: {value: 0.1852498803593267, min: 0.0, max: 0.5}
-  leq_SVT: {value: 1.2988555927907002, min: 0.7, max: 1.3}
-  ks_SSP: {value: 0.13884532514913775, min: 0.0, max: 0.5}
-  leq_SSP: {value: 0.7098913363513335, min: 0.7, max: 1.3}
-  ks_BRA: {value: 0.2602160013798497, min: 0.0, max: 0.5}
-  leq_BRA: {value: 0.8780920376358328, min: 0.7, max: 1.3}
-  ks_BB: {value: 0.4434122557688927, min: 0.0, max: 0.5}
-  leq_BB: {value: 0.7555300302222104, min: 0.7, max: 1.3}
-  ks_TRI: {value: 0.2902524223485861, min: 0.0, max: 0.5}
-  leq_TRI: {value: 0.7459258064466143, min: 0.7, max: 1.3}
-  ks_IP: {value: 0.38983346826139503, min: 0.0, max: 0.5}
-  leq_IP: {value: 0.8843192251768658, min: 0.7, max: 1.3}
-  ks_BFA: {value: 0.3233815540670469, min: 0.0, max: 0.5}
-  leq_BFA: {value: 0.7070315470795357, min: 0.7, max: 1.3}
-  ks_VA: {value: 0.30174881864142705, min: 0.0, max: 0.5}
-  leq_VA: {value: 0.7049477389134385, min: 0.7, max: 1.3}
-  ks_TA: {value: 0.02062576820956647, min: 0.0, max: 0.5}
-  leq_TA: {value: 0.9119491808313521, min: 0.7, max: 1.3}
-  ks_BFP: {value: 0.4697235311927471, min: 0.0, max: 0.5}
-  leq_BFP: {value: 0.9499200171653015, min: 0.7, max: 1.3}
-  ks_GA: {value: 0.30162863013735974, min: 0.0, max: 0.5}
-  leq_GA: {value: 0.7038254205755762, min: 0.7, max: 1.3}
+  ks_BRC: {value: 0.20742503511902563, min: 0.0, max: 0.5}
+  leq_BRC: {value: 0.9088427837848614, min: 0.7, max: 1.3}
+  ks_SVT: {value: 0.22869083965722267, min: 0.0, max: 0.5}
+  leq_SVT: {value: 1.2945735420485263, min: 0.7, max: 1.3}
+  ks_SSP: {value: 0.15251122655486019, min: 0.0, max: 0.5}
+  leq_SSP: {value: 0.7001217004941473, min: 0.7, max: 1.3}
+  ks_BRA: {value: 0.277741726056104, min: 0.0, max: 0.5}
+  leq_BRA: {value: 0.864835168631753, min: 0.7, max: 1.3}
+  ks_BB: {value: 0.428352225018299, min: 0.0, max: 0.5}
+  leq_BB: {value: 0.7471379710838365, min: 0.7, max: 1.3}
+  ks_TRI: {value: 0.2790259045750551, min: 0.0, max: 0.5}
+  leq_TRI: {value: 0.7631531203250199, min: 0.7, max: 1.3}
+  ks_IP: {value: 0.37172236300338884, min: 0.0, max: 0.5}
+  leq_IP: {value: 0.8896184378251786, min: 0.7, max: 1.3}
+  ks_BFA: {value: 0.29187699775737624, min: 0.0, max: 0.5}
+  leq_BFA: {value: 0.7100726541698802, min: 0.7, max: 1.3}
+  ks_VA: {value: 0.31097278663554695, min: 0.0, max: 0.5}
+  leq_VA: {value: 0.7145780235761423, min: 0.7, max: 1.3}
+  ks_TA: {value: 0.0013269642220089806, min: 0.0, max: 0.5}
+  leq_TA: {value: 0.9085034228793212, min: 0.7, max: 1.3}
+  ks_BFP: {value: 0.4406929003740653, min: 0.0, max: 0.5}
+  leq_BFP: {value: 0.9267988204771043, min: 0.7, max: 1.3}
+  ks_GA: {value: 0.29053849652882435, min: 0.0, max: 0.5}
+  leq_GA: {value: 0.7392217506874041, min: 0.7, max: 1.3}
 
   # per muscle output gain lambda (paper eq. 1; default: the common value above)
-  lam_BRC: {value: 1.6055504829843934, min: 0.3, max: 3.0}
-  lam_SVT: {value: 2.199845684561127, min: 0.3, max: 3.0}
-  lam_SSP: {value: 1.7758172486706265, min: 0.3, max: 3.0}
-  lam_BRA: {value: 1.8292913782477491, min: 0.3, max: 3.0}
-  lam_BB: {value: 1.883961830512633, min: 0.3, max: 3.0}
-  lam_TRI: {value: 1.572820425036064, min: 0.3, max: 3.0}
-  lam_IP: {value: 2.9925779033078905, min: 0.3, max: 3.0}
-  lam_BFA: {value: 2.4764323356836755, min: 0.3, max: 3.0}
-  lam_VA: {value: 1.1279973947880635, min: 0.3, max: 3.0}
-  lam_TA: {value: 1.4411097343730266, min: 0.3, max: 3.0}
-  lam_BFP: {value: 2.4425700567474715, min: 0.3, max: 3.0}
-  lam_GA: {value: 0.9637424221656741, min: 0.3, max: 3.0}
+  lam_BRC: {value: 1.7401235713325023, min: 0.3, max: 3.0}
+  lam_SVT: {value: 2.2082847192539665, min: 0.3, max: 3.0}
+  lam_SSP: {value: 1.7832324622728652, min: 0.3, max: 3.0}
+  lam_BRA: {value: 1.8149763650143942, min: 0.3, max: 3.0}
+  lam_BB: {value: 1.8209852200344763, min: 0.3, max: 3.0}
+  lam_TRI: {value: 1.4480691397048344, min: 0.3, max: 3.0}
+  lam_IP: {value: 2.848485576417739, min: 0.3, max: 3.0}
+  lam_BFA: {value: 2.4505024029112707, min: 0.3, max: 3.0}
+  lam_VA: {value: 1.1166989167091896, min: 0.3, max: 3.0}
+  lam_TA: {value: 1.5401041288746664, min: 0.3, max: 3.0}
+  lam_BFP: {value: 2.363101032879158, min: 0.3, max: 3.0}
+  lam_GA: {value: 0.730093009498185, min: 0.3, max: 3.0}
 
 circuits:
   leg:

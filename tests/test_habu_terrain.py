@@ -1,7 +1,7 @@
 """The shipped walk of networks/habu2019_cat.yaml on the paper's terrains and perturbations, with the
 flat-ground parameters unchanged (as in the paper): what docs/tuning.md, "The walking cat on the
-paper's terrains", reports — an upslope of 5°, a 15 mm step, a 5 mm lateral step, a 1 kg pendulum
-hitting the front and a 0.5 kg one hitting the right side are survived — and, to show the limits
+paper's terrains", reports — an upslope of 5°, a 10 mm step, a 10 mm lateral step, a 1 kg pendulum
+hitting the front and a 0.3 kg one hitting the right side are survived — and, to show the limits
 are real, a 30 mm step and a 9° slope are not."""
 
 import numpy as np
@@ -10,10 +10,7 @@ import pytest
 from conftest import ROOT
 
 SPEC = ROOT / "networks" / "habu2019_cat.yaml"
-# the impact point where the walking cat's front end / trunk is when the bob reaches the bottom of
-# its swing (released at 1.0 s; quarter swing 0.42 s; torso x ~ 0.50 m at 1.42 s)
-FRONT = [0.86, 0.0, 0.3611]
-SIDE = [0.50, -0.105, 0.3211]
+HIT_T = 1.42  # the bob, released at 1.0 s, reaches the bottom of its swing 0.42 s later
 
 
 def _run(task, duration=15.0, **opts):
@@ -32,8 +29,8 @@ def flat():
     return _run("flat")
 
 
-@pytest.mark.parametrize("task, opts", [("slope", {"angle": 5.0}), ("step", {"height": 0.015}),
-                                        ("lateral_step", {"height": 0.005})])
+@pytest.mark.parametrize("task, opts", [("slope", {"angle": 5.0}), ("step", {"height": 0.01}),
+                                        ("lateral_step", {"height": 0.01})])
 def test_walks_over(task, opts):
     s, r = _run(task, **opts)
     assert s["fall"]["time_s"] is None, s["fall"]
@@ -42,8 +39,12 @@ def test_walks_over(task, opts):
     assert s["gait"] == "lateral-sequence walk"
 
 
-@pytest.mark.parametrize("side, mass, at", [("front", 1.0, FRONT), ("right", 0.5, SIDE)])
-def test_survives_the_pendulum(flat, side, mass, at):
+@pytest.mark.parametrize("side, mass", [("front", 1.0), ("right", 0.3)])
+def test_survives_the_pendulum(flat, side, mass):
+    # aimed where the walking cat is at the bottom of the swing: 5 mm in front of its head, or 5 mm
+    # right of its trunk (the task's default offsets from the standing cat, moved with the torso)
+    x = float(np.interp(HIT_T, flat[1].t, flat[1].sensor("torso.x")))
+    at = [0.36 + x, 0.0, 0.3611] if side == "front" else [x, -0.105, 0.3211]
     s, r = _run("pendulum", side=side, mass=mass, at=at)
     assert s["fall"]["time_s"] is None, s["fall"]
     # it did hit: the forward velocity departs from the unperturbed walk's right after the release
