@@ -125,16 +125,32 @@ def test_early_stops_do_not_change_the_fitness():
     from neurodsl.tune.evaluate import run_loop_terms
     from neurodsl.tune.spec import FitnessSpec, LocomotionTerm, TaskSpec
 
+    from neurodsl.varfile import load_variables
+
     root = Path(__file__).resolve().parents[2]
     fit = FitnessSpec(locomotion_time=LocomotionTerm(mode="from_start", settle=0.0))
     full_task = TaskSpec(duration=2.0, stop_on_fall=False)
-    # suspended: the torso never moves, so the first window is too slow and the run stops there
-    # flat: the (untuned) cat falls; the run stops at the fall
-    for name in ("suspended", "flat"):
-        loop = ClosedLoop(root / "networks" / "habu2019_cat.yaml", task=name, variables={"w_load": 1.0})
+    suspended_stage = load_variables(root / "networks" / "habu2019_cat.suspended.yaml")
+    cases = [
+        # suspended: the torso never moves, so the first window is too slow and the run stops there
+        ("suspended", {"w_load": 1.0}, "slow"),
+        # flat with the suspended stage's values: the cat falls (it is too slow even before that:
+        # the run stops at whichever comes first)
+        ("flat", suspended_stage, "fall"),
+        # flat with the shipped walk: nothing stops it
+        ("flat", {}, "walk"),
+    ]
+    for name, variables, what in cases:
+        loop = ClosedLoop(root / "networks" / "habu2019_cat.yaml", task=name, variables=variables)
         loop.reset(seed=0)
         short = run_loop_terms(loop, TaskSpec(duration=2.0), fit)
         loop.reset(seed=0)
         full = run_loop_terms(loop, full_task, fit, early_stop=False)
-        assert short["locomotion_time"] == full["locomotion_time"]
-        assert short["t_end_s"] == full["t_end_s"] if full["fall_time_s"] is not None else short["t_end_s"] < 1.0
+        assert short["locomotion_time"] == full["locomotion_time"], what
+        if what == "slow":
+            assert full["fall_time_s"] is None and short["t_end_s"] < 1.0
+        elif what == "fall":
+            assert full["fall_time_s"] is not None and short["t_end_s"] <= full["t_end_s"] < 2.0
+        else:
+            assert full["fall_time_s"] is None and short["t_end_s"] == full["t_end_s"] == 2.0
+            assert short["locomotion_time"] > 1.0
