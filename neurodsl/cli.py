@@ -443,11 +443,17 @@ def main(argv: list[str] | None = None) -> None:
 
 
 def _click_exceptions() -> tuple[tuple, tuple]:
-    """(Exit types, ClickException types) of click and of the copy of click that typer >= 0.29
-    vendors as ``typer._click`` (its usage errors are not ``click.ClickException``)."""
-    import click
-
-    exits, usage = [click.exceptions.Exit], [click.ClickException]
+    """(Exit types, ClickException types) of click and of the copy of click that newer typer
+    vendors as ``typer._click`` (its usage errors are not ``click.ClickException``, and click itself
+    may not be installed)."""
+    exits, usage = [], []
+    try:
+        import click
+    except ImportError:
+        pass
+    else:
+        exits.append(click.exceptions.Exit)
+        usage.append(click.ClickException)
     try:
         from typer._click import exceptions as tce
     except ImportError:

@@ -19,6 +19,10 @@ def _value(text: str):
         return json.loads(text)
     except json.JSONDecodeError:
         pass
+    try:  # numbers JSON does not take: .5, 5., +3
+        return float(text)
+    except ValueError:
+        pass
     if "," in text:
         try:
             return [float(p) for p in text.split(",")]

@@ -2,8 +2,8 @@
 networks/habu2019_cat.yaml: no fall and a mean forward speed of at least 0.4 m/s from three
 initial conditions (perturbed posture and membrane potentials), as issue 5 asks — and the gait is
 a walk: a lateral-sequence footfall order, one stance per CPG cycle in every leg, the PF layer's
-phase order (sw -> td -> st -> lo) intact, a cycle period between the paper's 0.46 s and the cat's
-0.69 s.  15 s each in the default run, the full 60 s in the slow one."""
+phase order (sw -> td -> st -> lo) intact, a cycle period of 0.45-0.69 s (the paper's 0.46 s to the
+cat's 0.69 s).  15 s each in the default run, the full 60 s in the slow one."""
 
 import numpy as np
 import pytest

@@ -47,11 +47,12 @@ def test_survives_the_pendulum(flat, side, mass):
     at = [0.36 + x, 0.0, 0.3611] if side == "front" else [x, -0.105, 0.3211]
     s, r = _run("pendulum", side=side, mass=mass, at=at)
     assert s["fall"]["time_s"] is None, s["fall"]
-    # it did hit: the forward velocity departs from the unperturbed walk's right after the release
+    # it did hit: the forward velocity is the unperturbed walk's until the bob arrives (the held bob
+    # changes nothing), and departs from it right after
     f = flat[1]
-    k = (r.t > 1.3) & (r.t < 2.5)
-    dv = np.abs(r.sensor("torso.vx")[k] - f.sensor("torso.vx")[k]).max()
-    assert dv > 0.1
+    dv = np.abs(r.sensor("torso.vx") - f.sensor("torso.vx"))
+    assert dv[r.t < 1.0].max() == 0.0
+    assert dv[(r.t > 1.3) & (r.t < 2.5)].max() > 0.1
 
 
 @pytest.mark.parametrize("task, opts", [("slope", {"angle": 9.0}), ("step", {"height": 0.03})])

@@ -81,6 +81,7 @@ def test_task_option_values_json_lists_and_words():
     got = parse_key_values(["angle=9", "at=0.86,0,0.3611", "at2=[1, 2.5, 3]", "side=right", "on=true", "x=1e-3"])
     assert got == {"angle": 9, "at": [0.86, 0.0, 0.3611], "at2": [1, 2.5, 3], "side": "right", "on": True, "x": 0.001}
     assert parse_key_values(["name=a,b"]) == {"name": "a,b"}  # not numbers: a word
+    assert parse_key_values(["a=.5", "b=5.", "c=+3"]) == {"a": 0.5, "b": 5.0, "c": 3.0}  # numbers JSON refuses
     import pytest
 
     with pytest.raises(SpecError, match="KEY=VALUE"):

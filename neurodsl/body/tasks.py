@@ -171,7 +171,7 @@ class CatTask(composer.Task):
                 at = [float(v) for v in p["at"]] if not isinstance(p["at"], str) else []
             except (TypeError, ValueError):
                 at = []
-            if len(at) != 3:
+            if len(at) != 3 or not all(math.isfinite(v) for v in at):
                 raise SpecError(f"pendulum 'at' must be three numbers [x, y, z] (m), not {p['at']!r}")
         elif side == "front":
             front = max(_geom_extent_x(g) for g in self.spec.torso.geoms)

@@ -148,8 +148,8 @@ def gate_populations(gates) -> list[str]:
     names = []
     if any(g is not None for g in (gates.rhythm, gates.period, gates.phase_order, gates.single_stance)):
         names += [rh.population.replace("{leg}", leg) for leg in rh.legs]
-    if gates.phase_order is not None:
-        names += [f"{leg}.{p}" for leg in rh.legs for p in ("PFsw", "PFtd", "PFst", "PFlo")]
+    if gates.phase_order is not None:  # PF order is judged within RG-F's cycles, whatever the rhythm population
+        names += [f"{leg}.{p}" for leg in rh.legs for p in ("RG-F", "PFsw", "PFtd", "PFst", "PFlo")]
     return list(dict.fromkeys(names))
 
 
@@ -206,7 +206,11 @@ def gate_terms(t, traces: dict, loads: dict, t_end: float, speed: float, gates, 
         per_leg = []
         for leg in rh.legs:
             n = int(np.sum(ff.touchdown[leg] >= tt[0] + rh.transient)) if leg in ff.touchdown else 0
-            per_leg.append(min(1.0, ss.tolerance * max(cycles.get(leg, 0), 1) / max(n, 1)))
+            c = cycles.get(leg, 0)
+            if n == 0 or c == 0:  # no stance (a foot that never lands or never lifts), or no rhythm
+                per_leg.append(0.0 if (n or c) else 1.0)
+            else:  # more stances than cycles (double steps) or fewer (a dragged foot)
+                per_leg.append(min(1.0, ss.tolerance * c / n, ss.tolerance * n / c))
         out["gate_single_stance"] = float(np.mean(per_leg)) ** ss.power
     if gates.speed is not None:
         out["gate_speed"] = min(1.0, max(0.0, speed) / gates.speed.target) ** gates.speed.power

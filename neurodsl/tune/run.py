@@ -272,6 +272,8 @@ def _loop(problem: TuneProblem, opt: Optimizer, out: Path, G: int, history: list
         if own:
             ex.close()
     files = [out / CHECKPOINT, out / "history.json", out / "history.csv", out / "best.yaml"]
+    if (out / "best_terms.json").exists():
+        files.append(out / "best_terms.json")
     if plot:
         from .plot import plot_tuning
 

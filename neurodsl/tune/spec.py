@@ -185,16 +185,17 @@ class PeriodGate(_Strict):
 
 
 class PhaseOrderGate(_Strict):
-    """floor + (1 − floor) × the fraction of cycles whose PF neurons (``{leg}.PFsw``, PFtd, PFst,
-    PFlo) burst in the order sw → td → st → lo (:func:`neurodsl.analysis.loop.pf_phase_order`)."""
+    """floor + (1 − floor) × the fraction of ``{leg}.RG-F`` cycles in which the PF neurons
+    (``{leg}.PFsw``, PFtd, PFst, PFlo) burst in the order sw → td → st → lo
+    (:func:`neurodsl.analysis.loop.pf_phase_order`)."""
 
     floor: Fraction = Field(0.3, ge=0, le=1)
 
 
 class SingleStanceGate(_Strict):
-    """(mean over the legs of min(1, tolerance × CPG cycles / stances))^power: one stance per CPG
-    cycle; stances from the foot load as in the gait analysis (gaps shorter than ``min_duration``
-    merged)."""
+    """(mean over the legs of min(1, tolerance × cycles / stances, tolerance × stances / cycles))^power:
+    one stance per CPG cycle (a leg without stances, or without bursts, scores 0); stances from the
+    foot load as in the gait analysis (gaps shorter than ``min_duration`` merged)."""
 
     power: float = Field(4.0, ge=0)
     tolerance: float = Field(1.15, ge=1.0)
@@ -436,7 +437,7 @@ def _check_gates(fit: FitnessSpec, task: str, net, src, c: Collector) -> None:
                 break
     if g.phase_order is not None:
         for leg in rh.legs:
-            missing = [f"{leg}.{p}" for p in ("PFsw", "PFtd", "PFst", "PFlo") if f"{leg}.{p}" not in net.populations]
+            missing = [f"{leg}.{p}" for p in ("RG-F", "PFsw", "PFtd", "PFst", "PFlo") if f"{leg}.{p}" not in net.populations]
             if missing:
                 c.add(src.diag(("fitness", "gates", "phase_order"), f"the phase-order gate needs one PF neuron per "
                                f"phase; the network has no '{missing[0]}'", key=True))

@@ -172,3 +172,29 @@ def test_a_gated_tuning_run_writes_the_best_terms(tmp_path):
     t = doc["terms"][0]
     assert {"gate_rhythm", "gate_speed", "gate_single_stance", "gates", "cpg_period_s", "locomotion_time"} <= set(t)
     assert t["gates"] == pytest.approx(t["gate_rhythm"] * t["gate_speed"] * t["gate_single_stance"])
+
+
+def test_a_leg_without_stances_or_with_too_few_fails_single_stance():
+    t, tr, ld = _run()
+    ld["LH"] = 0.0 * ld["LH"]  # the foot never lands
+    g = gate_terms(t, tr, ld, 10.0, 0.45, GatesSpec(single_stance=SingleStanceGate(power=1.0)), 58.86)
+    assert g["gate_single_stance"] == pytest.approx(0.75)  # three legs of four
+    t, tr, ld = _run()
+    ld["LH"] = 20.0 + 0.0 * ld["LH"]  # the foot never lifts: one endless stance, no complete one
+    g = gate_terms(t, tr, ld, 10.0, 0.45, GatesSpec(single_stance=SingleStanceGate(power=1.0)), 58.86)
+    assert g["gate_single_stance"] == pytest.approx(0.75)
+    t, tr, ld = _run()  # every other stance missing in RH: half as many stances as cycles
+    ph = (t / 0.5 + 0.75) % 1.0
+    ld["RH"] = np.where((ph >= 0.45) & (ph < 0.95) & ((t / 0.5 + 0.75) % 2.0 < 1.0), 20.0, 0.0)
+    g = gate_terms(t, tr, ld, 10.0, 0.45, GatesSpec(single_stance=SingleStanceGate(power=1.0)), 58.86)
+    assert g["gate_single_stance"] == pytest.approx((3 + 1.15 * 0.5) / 4, rel=0.05)
+
+
+def test_phase_order_is_judged_in_rg_f_cycles_whatever_the_rhythm_population():
+    t, tr, ld = _run()
+    for leg in LEGS:
+        tr[f"{leg}.RG-E"] = 1.0 - tr[f"{leg}.RG-F"]
+    gates = GatesSpec(rhythm=RhythmGate(population="{leg}.RG-E"), phase_order=PhaseOrderGate())
+    assert "LF.RG-F" in gate_populations(gates) and "LF.RG-E" in gate_populations(gates)
+    g = gate_terms(t, tr, ld, 10.0, 0.45, gates, 58.86)
+    assert g["gate_phase_order"] > 0.95 and g["gate_rhythm"] == pytest.approx(1.0, abs=0.01)
