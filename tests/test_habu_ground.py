@@ -85,3 +85,16 @@ def test_variable_file_by_path_is_the_mapping():
     lp.set_variables(f)
     lp.reset(seed=0, noise=0.02)
     assert np.array_equal(lp.run(2.0, record_every=10).sensor("torso.x"), runs[2])
+
+
+@pytest.mark.parametrize("start", [(None, 0.0, 0.0), (0, 0.02, 1.0)])
+def test_the_cat_like_walk(start):
+    """networks/habu2019_cat.catlike.yaml (docs/tuning.md, "A more cat-like walk"): the same walk
+    with a cycle near the cat's 0.64-0.69 s, at the paper's speed."""
+    from neurodsl.coupling import ClosedLoop
+
+    lp = ClosedLoop(SPEC, task="flat", variables=ROOT / "networks" / "habu2019_cat.catlike.yaml")
+    s, v, r = _walk(lp, *start, 15.0)
+    assert s["fall"]["time_s"] is None and v >= 0.55
+    _assert_walk(s, r)
+    assert 0.6 <= s["period_s"] <= 0.69
