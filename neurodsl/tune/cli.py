@@ -81,6 +81,8 @@ def _describe(path: Path) -> None:
     if p.fixed:
         con.print("fixed: " + ", ".join(f"{k} = {v:g}" for k, v in p.fixed.items()))
     terms = [k for k, v in p.fitness.model_dump().items() if v is not None]
+    ev = p.spec.evaluation
+    also = "".join(f" + {a.name}{a.options or ''} x {len(a.seeds or ev.seeds)}" for a in ev.also)
     con.print(f"optimizer {o.method}: population {o.population}, generations {o.generations}, seed {o.seed}; "
-              f"task {t.name}, {t.duration:g} s x {len(p.spec.evaluation.seeds)} initial conditions; "
+              f"task {t.name}, {t.duration:g} s x {len(ev.seeds)} initial conditions{also}; "
               f"fitness: {', '.join(terms)}")

@@ -7,8 +7,9 @@ for the ``network`` task — keeps it in a module-level cache keyed by the job, 
 calls ``set_variables`` and ``reset``.  Compilation takes seconds; an evaluation should not.
 
 * body tasks (``flat``, ``slope``...): one closed-loop run per seed of ``evaluation.seeds``
-  (posture noise and neural noise drawn from that seed), stopped at a fall; the per-seed fitness is
-  aggregated by ``mean`` (default) or ``min``.
+  (posture noise and neural noise drawn from that seed), stopped at a fall, then the same for each
+  task of ``evaluation.also`` (its own closed loop, built once per worker); the per-run fitness is
+  aggregated over all runs by ``mean`` (default) or ``min``.
 * ``network`` task: the whole chunk runs as one batch of the compiled network
   (:func:`neurodsl.simulate` with a list of variable sets); a batch that blows up is re-run member
   by member so only the failing candidates fail.
@@ -72,8 +73,20 @@ def _models(job: EvalJob):
     return TaskSpec(**job.task), EvaluationSpec(**job.evaluation), FitnessSpec(**job.fitness)
 
 
-def _cached(job: EvalJob):
+def _cached(job: EvalJob, also: int | None = None):
+    """The job's compiled model (``also``: the closed loop of ``evaluation.also[also]``)."""
     k = job.key
+    if also is not None:
+        _cached(job)
+        ka = f"{k}/also/{also}"
+        if ka not in _CACHE:
+            from ..coupling import ClosedLoop
+
+            task, ev, _ = _models(job)
+            extra = ev.also[also]
+            _CACHE[ka] = ClosedLoop(job.network_path, task=extra.name, variables=job.fixed, method=task.method,
+                                    substeps=task.substeps, **extra.options)
+        return _CACHE[ka]
     if k not in _CACHE:
         _CACHE.clear()
         task, _, _ = _models(job)
@@ -120,14 +133,20 @@ def _vars(job: EvalJob, x) -> dict[str, float]:
 def _eval_loop(loop, job, x, task, ev, fit) -> Outcome:
     w0 = time.perf_counter()
     try:
-        loop.set_variables(_vars(job, x))
+        values = _vars(job, x)
         per_seed = []
-        for seed in ev.seeds:
-            loop.reset(seed=seed, noise=ev.posture_noise, neural_noise_mV=ev.neural_noise)
-            terms = run_loop_terms(loop, task, fit)
-            terms["fitness"] = combine(terms, fit)
-            terms["seed"] = seed
-            per_seed.append(terms)
+        runs = [(loop, task.name, ev.seeds)]
+        for i, extra in enumerate(ev.also):
+            runs.append((_cached(job, i), extra.name, extra.seeds or ev.seeds))
+        for lp, name, seeds in runs:
+            lp.set_variables(values)
+            for seed in seeds:
+                lp.reset(seed=seed, noise=ev.posture_noise, neural_noise_mV=ev.neural_noise)
+                terms = run_loop_terms(lp, task, fit)
+                terms["fitness"] = combine(terms, fit)
+                terms["seed"] = seed
+                terms["task"] = name
+                per_seed.append(terms)
         vals = [d["fitness"] for d in per_seed]
         f = float(np.mean(vals) if ev.aggregate == "mean" else np.min(vals))
         if not math.isfinite(f):

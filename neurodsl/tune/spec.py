@@ -122,11 +122,21 @@ class TaskSpec(_Strict):
     substeps: Optional[int] = Field(None, ge=1, description="neural steps per physics step (default: the spec's)")
 
 
+class AlsoTask(_Strict):
+    """A further body task every candidate is run on (terrain, perturbation), with the main task's
+    duration, sampling and fall criteria; ``seeds`` default to ``evaluation.seeds``."""
+
+    name: str
+    options: dict[str, Any] = Field(default_factory=dict)
+    seeds: Optional[list[int]] = Field(None, min_length=1)
+
+
 class EvaluationSpec(_Strict):
     seeds: list[int] = Field(default_factory=lambda: [0], min_length=1)
     posture_noise: Angle = Field(0.0, ge=0, description="std of joint-angle perturbations")
     neural_noise: MilliVolt = Field(0.0, ge=0, description="std of initial membrane potentials")
     aggregate: Literal["mean", "min"] = "mean"
+    also: list[AlsoTask] = Field(default_factory=list, description="further tasks; every run counts in the aggregate")
 
 
 class LocomotionTerm(_Strict):
@@ -329,21 +339,18 @@ def _resolve(doc: Document, text: str, base: Path) -> TuneProblem:
     names_all = list(net.variables)
     # ---- task
     tasks = _task_names()
-    if spec.task.name not in tasks:
-        c.add(src.diag(("task", "name"), f"unknown task '{spec.task.name}'" + did_you_mean(spec.task.name, tasks)
-                       + f" (tasks: {', '.join(sorted(tasks))})"))
-    else:
+    if _check_task(spec.task.name, spec.task.options, ("task",), tasks, src, c):
         from ..compile import METHODS
 
         if spec.task.method is not None and spec.task.method not in METHODS:
             c.add(src.diag(("task", "method"), f"unknown method '{spec.task.method}'"
                            + did_you_mean(spec.task.method, METHODS) + f" (methods: {', '.join(METHODS)})"))
-        allowed = tasks[spec.task.name]
-        for k in spec.task.options:
-            if k not in allowed:
-                c.add(src.diag(("task", "options", k), f"task '{spec.task.name}' has no option '{k}'"
-                               + did_you_mean(k, allowed) + (f" (options: {', '.join(sorted(allowed))})" if allowed else ""),
-                               key=True))
+    for i, extra in enumerate(spec.evaluation.also):
+        where = ("evaluation", "also", i)
+        if extra.name == NETWORK_TASK or spec.task.name == NETWORK_TASK:
+            c.add(src.diag(where + ("name",), "'also' takes body tasks, with a body main task"))
+            continue
+        _check_task(extra.name, extra.options, where, tasks, src, c)
     # ---- fixed overrides
     for k in spec.variables:
         if k not in net.variables:
@@ -411,6 +418,21 @@ def _resolve(doc: Document, text: str, base: Path) -> TuneProblem:
     hi = np.array([chosen[n][1] for n in names])
     x0 = np.array([chosen[n][2] for n in names])
     return TuneProblem(spec, src.file, text, str(net_path), names, lo, hi, x0, fixed, c.warnings, str(base))
+
+
+def _check_task(name: str, options: dict, where: tuple, tasks: dict, src, c: Collector) -> bool:
+    """Task name and options (located at ``where``); False if the name is unknown."""
+    if name not in tasks:
+        c.add(src.diag(where + ("name",), f"unknown task '{name}'" + did_you_mean(name, tasks)
+                       + f" (tasks: {', '.join(sorted(tasks))})"))
+        return False
+    allowed = tasks[name]
+    for k in options:
+        if k not in allowed:
+            c.add(src.diag(where + ("options", k), f"task '{name}' has no option '{k}'"
+                           + did_you_mean(k, allowed) + (f" (options: {', '.join(sorted(allowed))})" if allowed else ""),
+                           key=True))
+    return True
 
 
 def _check_gates(fit: FitnessSpec, task: str, net, src, c: Collector) -> None:

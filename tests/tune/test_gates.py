@@ -198,3 +198,44 @@ def test_phase_order_is_judged_in_rg_f_cycles_whatever_the_rhythm_population():
     assert "LF.RG-F" in gate_populations(gates) and "LF.RG-E" in gate_populations(gates)
     g = gate_terms(t, tr, ld, 10.0, 0.45, gates, 58.86)
     assert g["gate_phase_order"] > 0.95 and g["gate_rhythm"] == pytest.approx(1.0, abs=0.01)
+
+
+ALSO = """neurodsl_tune: 1
+network: networks/habu2019_cat.yaml
+parameters: {{d: [1.9, 2.1]}}
+task: {{name: flat, duration: 1.5 s}}
+evaluation:
+  seeds: [0, 1]
+  also:
+{also}
+fitness:
+  locomotion_time: {{weight: 1}}
+  survival: {{weight: 0.1}}
+"""
+
+
+def test_also_tasks_are_checked_like_the_main_task():
+    with pytest.raises(SpecError, match=r"t.yaml:8:\d+: evaluation.also\[0\].name: unknown task 'slop'.*did you mean 'slope'"):
+        load_tune_text(ALSO.format(also="    - {name: slop}"), "t.yaml", base=ROOT)
+    with pytest.raises(SpecError, match=r"evaluation.also\[1\].options.angel: task 'slope' has no option 'angel'.*'angle'"):
+        load_tune_text(ALSO.format(also="    - {name: step}\n    - {name: slope, options: {angel: 5}}"), "t.yaml", base=ROOT)
+
+
+def test_every_candidate_runs_on_the_also_tasks_too():
+    """The main task's seeds, then each 'also' task's: all runs count in the mean, each run is the
+    same as a standalone run of that task."""
+    from neurodsl.coupling import ClosedLoop
+    from neurodsl.tune import evaluate_chunk, job_from_problem
+    from neurodsl.tune.evaluate import run_loop_terms
+
+    p = load_tune_text(ALSO.format(also="    - {name: slope, options: {angle: 6}, seeds: [3]}\n    - {name: step}"),
+                       "t.yaml", base=ROOT)
+    o = evaluate_chunk(job_from_problem(p), p.x0[None])[0]
+    assert o.error is None
+    assert [(d["task"], d["seed"]) for d in o.terms] == [("flat", 0), ("flat", 1), ("slope", 3), ("step", 0), ("step", 1)]
+    assert o.fitness == pytest.approx(np.mean([d["fitness"] for d in o.terms]))
+    lp = ClosedLoop(ROOT / "networks" / "habu2019_cat.yaml", task="slope", angle=6)
+    lp.set_variables(p.as_variables(p.x0))
+    lp.reset(seed=3)
+    alone = run_loop_terms(lp, p.spec.task, p.fitness)
+    assert alone["locomotion_time"] == o.terms[2]["locomotion_time"] and alone["t_end_s"] == o.terms[2]["t_end_s"]
