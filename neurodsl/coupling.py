@@ -387,10 +387,11 @@ class ClosedLoop:
             cat.step()
             self._k += 1
 
-    def current_outputs(self) -> np.ndarray:
-        """The output of every population at the current state (a fresh array; index
-        ``self.cn.index[name]``), as :meth:`run` records them."""
-        out = np.empty_like(self.out)
+    def current_outputs(self, out: np.ndarray | None = None) -> np.ndarray:
+        """The output of every population at the current state (index ``self.cn.index[name]``), as
+        :meth:`run` records them; into ``out`` if given, else a fresh array."""
+        if out is None:
+            out = np.empty_like(self.out)
         FB, IB, meta = self.cn.net_args[:3]
         self.cn.kernels.outputs_member(self.t_ms, self.Y[0], 0, FB, IB, meta, out)
         return out

@@ -182,13 +182,14 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
         lcols = np.array([names.index(f"{leg}.foot.load") for leg in legs], dtype=np.int64)
         gbuf = np.empty((nrec, len(gidx)))
         lbuf = np.empty((nrec, len(lcols)))
+        now = np.empty_like(loop.out)
     buf = np.empty((nrec, 4))
     power = np.zeros(nrec) if want_power else None
     s = np.empty(cat.n_sensors)
     cat.read_sensors(s)
     buf[0] = s[cols]
     if gates is not None:
-        gbuf[0], lbuf[0] = loop.current_outputs()[gidx], s[lcols]
+        gbuf[0], lbuf[0] = loop.current_outputs(now)[gidx], s[lcols]
     ts = np.arange(nrec) * every * loop.dt_ms / 1000.0
     k0 = max(1, int(round(0.5 / (every * loop.dt_ms / 1000.0))))
     check_every = max(1, int(round(0.1 / (every * loop.dt_ms / 1000.0))))
@@ -207,7 +208,7 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
         cat.read_sensors(s)
         buf[r] = s[cols]
         if gates is not None:
-            gbuf[r], lbuf[r] = loop.current_outputs()[gidx], s[lcols]
+            gbuf[r], lbuf[r] = loop.current_outputs(now)[gidx], s[lcols]
         if want_power:
             power[r] = float(np.sum(np.abs(s[fcols] * s[vcols])))
         if r == k0:
