@@ -142,11 +142,9 @@ def period_error(t_ms, out, target_s: float, transient_s: float) -> float:
 
 def gate_populations(gates) -> list[str]:
     """The network populations whose traces :func:`gate_terms` needs."""
-    from .spec import RhythmGate
-
-    rh = gates.rhythm or RhythmGate()
+    rh = gates.rhythm_spec
     names = []
-    if any(g is not None for g in (gates.rhythm, gates.period, gates.phase_order, gates.single_stance)):
+    if gates.needs_bursts:
         names += [rh.population.replace("{leg}", leg) for leg in rh.legs]
     if gates.phase_order is not None:  # PF order is judged within RG-F's cycles, whatever the rhythm population
         names += [f"{leg}.{p}" for leg in rh.legs for p in ("RG-F", "PFsw", "PFtd", "PFst", "PFlo")]
@@ -162,16 +160,15 @@ def gate_terms(t, traces: dict, loads: dict, t_end: float, speed: float, gates, 
     from ..analysis.gait import footfalls
     from ..analysis.loop import pf_phase_order
     from ..analysis.rhythm import bursts
-    from .spec import RhythmGate
 
     t = np.asarray(t, float)
     k = t <= t_end + 1e-12
     tt = t[k]
-    rh = gates.rhythm or RhythmGate()
+    rh = gates.rhythm_spec
     out: dict = {}
     g = 1.0
     cycles, periods = {}, []
-    if gate_populations(gates):
+    if gates.needs_bursts:
         kk = tt >= tt[0] + rh.transient
         for leg in rh.legs:
             tr = np.asarray(traces[rh.population.replace("{leg}", leg)], float)[k]
@@ -191,7 +188,7 @@ def gate_terms(t, traces: dict, loads: dict, t_end: float, speed: float, gates, 
         else:
             out["gate_period"] = (T / p.min if T < p.min else (p.max / T if T > p.max else 1.0)) ** p.power
     if gates.phase_order is not None:
-        names = [n for n in traces]
+        names = list(traces)
         arr = np.column_stack([np.asarray(traces[n], float)[k] for n in names])
         fr = []
         for leg in rh.legs:

@@ -227,6 +227,16 @@ class GatesSpec(_Strict):
     single_stance: Optional[SingleStanceGate] = None
     speed: Optional[SpeedGate] = None
 
+    @property
+    def rhythm_spec(self) -> RhythmGate:
+        """The rhythm gate's settings (its defaults when it is not asked for)."""
+        return self.rhythm or RhythmGate()
+
+    @property
+    def needs_bursts(self) -> bool:
+        """Whether some gate counts the rhythm population's bursts."""
+        return any(g is not None for g in (self.rhythm, self.period, self.phase_order, self.single_stance))
+
 
 class FitnessSpec(_Strict):
     locomotion_time: Optional[LocomotionTerm] = None
@@ -447,13 +457,13 @@ def _check_gates(fit: FitnessSpec, task: str, net, src, c: Collector) -> None:
                            f"would shrink the penalty); with gates use only {', '.join(ADDITIVE_TERMS)}", key=True))
     if g.period is not None and g.period.min >= g.period.max:
         c.add(src.diag(("fitness", "gates", "period"), f"min ({g.period.min:g} s) must be below max ({g.period.max:g} s)"))
-    rh = g.rhythm or RhythmGate()
-    if any(x is not None for x in (g.rhythm, g.period, g.phase_order, g.single_stance)):
+    rh = g.rhythm_spec
+    if g.needs_bursts:
         for leg in rh.legs:
             name = rh.population.replace("{leg}", leg)
             if name not in net.populations:
-                where = ("fitness", "gates", "rhythm", "population" if g.rhythm is not None else "")
-                c.add(src.diag(tuple(x for x in where if x) if g.rhythm is not None else ("fitness", "gates"),
+                where = ("fitness", "gates", "rhythm", "population") if g.rhythm is not None else ("fitness", "gates")
+                c.add(src.diag(where,
                                f"the network has no population '{name}' (rhythm population '{rh.population}', leg "
                                f"'{leg}')" + did_you_mean(name, net.populations)))
                 break
