@@ -18,7 +18,7 @@ flexion (-1).  Joint angle 0 is the standing posture given by the segments' ``pi
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal, Optional
+from typing import ClassVar, Literal, Optional
 
 from pydantic import Field
 
@@ -165,6 +165,7 @@ class MuscleModelSpec(StrictModel):
 
 
 class BodySpec(StrictModel):
+    file_kind: ClassVar[str] = "a body spec"
     name: str
     description: str = ""
     total_mass: Mass = Field(gt=0, description="expected total mass; checked to 1 %")

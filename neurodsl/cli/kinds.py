@@ -118,31 +118,40 @@ def _variables_check(p: Path):
 
 
 def _state_check(p: Path):
-    """A state file's values; when its ``network`` names a network file (relative to the state
-    file, as ``neurodsl simulate`` writes it), checked against that network too."""
+    """A state file's values (finite numbers or quantities); when it names its ``network`` (a file
+    relative to the state file, as ``neurodsl simulate`` writes it, or a shipped network's name),
+    checked against that network too — a name that resolves to no network file is an error, a
+    state file that names none says it was not checked against one."""
     import json
     import tempfile
 
-    from ..lang.initial import load_state_file
+    from ..core.paths import find_beside
+    from ..core.yamlio import relocated
+    from ..lang.initial import check_state_values, load_state_file
+    from ..lang.resolve import load_network
 
-    sf, _ = load_state_file(p)
-    net = (p.parent / sf.network) if sf.network else None
-    if net is not None and net.is_file():
-        from ..lang.resolve import load_network
-
-        with tempfile.TemporaryDirectory(
-            prefix="neurodsl-state-"
-        ) as d:  # a network that starts from the file
-            probe = Path(d) / "probe.yaml"
-            probe.write_text(
-                f"neurodsl: 1\ninclude: [{json.dumps(str(net.resolve()))}]\n"
-                f"initial: {{file: {json.dumps(str(p.resolve()))}}}\n"
-            )
-            load_network(probe)
+    sf, doc = load_state_file(p)
+    check_state_values(sf, doc)
     n = sum(len(v) for v in sf.state.values())
-    return f"{len(sf.state)} populations, {n} values" + (
-        f", checked against {sf.network}" if net and net.is_file() else ""
-    ), []
+    head = f"{len(sf.state)} populations, {n} values"
+    if not sf.network:
+        return head + ", not checked against a network (the file names none)", []
+    net = find_beside(p.resolve().parent, sf.network, "network")
+    try:
+        load_network(net)
+    except SpecError as e:
+        raise relocated(e, doc.source, ("network",)) from None
+    with tempfile.TemporaryDirectory(prefix="neurodsl-state-") as d:  # a network that starts from the file
+        probe = Path(d) / "probe.yaml"
+        probe.write_text(
+            f"neurodsl: 1\ninclude: [{json.dumps(str(net.resolve()))}]\n"
+            f"initial: {{file: {json.dumps(str(p.resolve()))}}}\n"
+        )
+        try:
+            load_network(probe)
+        except SpecError as e:
+            raise relocated(e, doc.source, ("network",)) from None
+    return head + f", checked against {sf.network}", []
 
 
 def _models():

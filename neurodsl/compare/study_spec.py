@@ -27,7 +27,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Optional, Union
+from typing import ClassVar, Optional, Union
 
 from pydantic import Field, StrictInt
 
@@ -62,6 +62,7 @@ class TopologySpec(StrictModel):
 
 
 class StudySpec(StrictModel):
+    file_kind: ClassVar[str] = "a study file"
     neurodsl_study: Union[StrictInt, str] = 1
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
     description: str = ""

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import typing
-from typing import Annotated, Any, TypeVar
+from typing import Annotated, Any, ClassVar, TypeVar
 
 from pydantic import (
     BaseModel,
@@ -23,13 +23,15 @@ from .errors import Diagnostic, SpecError, did_you_mean
 from .units import Dim, UnitError, parse_quantity
 from .yamlio import Document
 
-__all__ = ["validate_document", "pydantic_diagnostics", "StrictModel", "quantity"]
+__all__ = ["validate_document", "pydantic_diagnostics", "StrictModel", "quantity", "not_declared"]
 
 
 class StrictModel(BaseModel):
     """The base of every spec model: unknown keys are errors (with a did-you-mean)."""
 
     model_config = ConfigDict(extra="forbid", populate_by_name=True)
+    #: what a file of this model is called in messages (the models of whole files set it)
+    file_kind: ClassVar[str] = "a neurodsl file of this kind"
 
 
 def quantity(dim: Dim, what: str, scale: float = 1.0, unit: str = "", example: str = ""):
@@ -242,11 +244,21 @@ def _get(data: Any, path: tuple) -> Any:
     return cur
 
 
+def not_declared(file: str, model: type[BaseModel]) -> Diagnostic:
+    """The refusal of a file none of whose top-level keys is one of ``model``'s: it may be any file
+    (a path in a spec pointed at a password file, say), so not a word of it is quoted."""
+    what = getattr(model, "file_kind", "a neurodsl file of this kind")
+    shown = ", ".join(f"'{k}:'" for k in list(model.model_fields)[:3])
+    return Diagnostic(f"not {what}: none of its top-level keys is one it has ({shown}, ...): not read", file)
+
+
 def validate_document(doc: Document, model: type[M], prefix: tuple = ()) -> M:
     """Validate ``doc.data`` (or the sub-tree at ``prefix``) as ``model``; raise located errors."""
     data = _get(doc.data, prefix)
     if not isinstance(data, dict):
         raise SpecError(doc.source.diag(prefix, f"expected a mapping, got {type(data).__name__}"))
+    if not prefix and data and not set(map(str, data)) & set(model.model_fields):
+        raise SpecError(not_declared(doc.file, model))
     try:
         return model.model_validate(data)
     except ValidationError as err:

@@ -10,11 +10,14 @@ Limits keep a hostile or broken file from hanging or crashing a command; each is
 :data:`MAX_BYTES` per file, :data:`MAX_DEPTH` levels of nesting, and :data:`MAX_NODES` values
 after aliases are expanded (a "billion laughs" alias bomb is refused, not expanded).  Bytes that are
 not UTF-8 and characters YAML does not allow (binary garbage) are reported at their line and column.
+Only regular files are read, and no more than :data:`MAX_BYTES` of them (:mod:`neurodsl.core.files`:
+``/dev/zero``, a FIFO or a ``/proc`` file that reports size 0 cannot exhaust memory or block).
 """
 
 from __future__ import annotations
 
 import io
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -25,8 +28,20 @@ from ruamel.yaml.error import MarkedYAMLError, YAMLError
 from ruamel.yaml.reader import ReaderError
 
 from .errors import Diagnostic, SpecError
+from .files import read_text_regular
 
-__all__ = ["SourceMap", "Document", "load_yaml", "load_yaml_text", "MAX_BYTES", "MAX_DEPTH", "MAX_NODES"]
+__all__ = [
+    "SourceMap",
+    "Document",
+    "load_yaml",
+    "load_yaml_text",
+    "load_declared",
+    "declares",
+    "relocated",
+    "MAX_BYTES",
+    "MAX_DEPTH",
+    "MAX_NODES",
+]
 
 #: largest spec file read (bytes); the shipped specs are below 40 kB
 MAX_BYTES = 8 * 1024 * 1024
@@ -74,6 +89,7 @@ class Document:
 
     data: Any
     source: SourceMap
+    text: str = ""  # what was parsed (so that nothing reads the file twice)
 
     @property
     def file(self) -> str:
@@ -179,7 +195,7 @@ def load_yaml_text(text: str, file: str = "<string>") -> Document:
         data = _plain(raw, (), smap) if raw is not None else {}
     except _TooBig as e:
         raise SpecError(smap.diag(e.path, e.message)) from None
-    return Document(data, smap)
+    return Document(data, smap, text)
 
 
 #: what the YAML parser's messages usually mean, in a spec file's terms
@@ -227,40 +243,44 @@ def _bracket_depth(text: str) -> int | None:
 
 
 def load_yaml(path: str | Path) -> Document:
-    """Load a YAML file safely, keeping positions.  A missing file is a :class:`SpecError`."""
-    p = Path(path)
-    try:
-        if p.is_dir():
-            raise SpecError(Diagnostic("is a directory, not a spec file", str(p)))
-        size = p.stat().st_size
-        if size > MAX_BYTES:
-            raise SpecError(
-                Diagnostic(
-                    f"the file is {size / 1e6:.0f} MB, larger than the "
-                    f"{MAX_BYTES // (1024 * 1024)} MB a spec may be: not read",
-                    str(p),
-                    1,
-                    1,
-                )
-            )
-        raw = p.read_bytes()
-    except FileNotFoundError:
-        raise SpecError(Diagnostic(f"no such file: {p}", str(p))) from None
-    except OSError as e:
-        raise SpecError(Diagnostic(f"cannot read file: {e.strerror}", str(p))) from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as e:
-        good = raw[: e.start].decode("utf-8", errors="replace")
-        line, col = _line_col(good, len(good))
-        raise SpecError(
-            Diagnostic(
-                f"not UTF-8 text: byte 0x{raw[e.start]:02x} cannot be decoded (save the file as UTF-8)",
-                str(p),
-                line,
-                col,
-            )
-        ) from None
+    """Load a YAML file safely, keeping positions: a regular file of at most :data:`MAX_BYTES`
+    (:func:`neurodsl.core.files.read_regular`); a missing file is a :class:`SpecError`."""
+    text = read_text_regular(path, MAX_BYTES, "a spec")
     if text.startswith("\ufeff"):  # a UTF-8 byte-order mark
         text = text[1:]
     return load_yaml_text(text, str(path))
+
+
+def declares(text: str, keys) -> bool:
+    """Whether ``text`` has one of ``keys`` as a top-level key (a line ``key:`` at column 1, or a
+    key of a top-level flow mapping) — checked before the text is parsed."""
+    alt = "|".join(re.escape(k) for k in keys)
+    return bool(re.search(rf"""(?:^|^\{{\s*|,\s*)["']?(?:{alt})["']?\s*:""", text, re.M))
+
+
+def load_declared(path: str | Path, keys, what: str) -> Document:
+    """:func:`load_yaml` of a file that must declare itself ``what`` by one of its top-level
+    ``keys``; one that does not is refused without a word of its content (it may be any file a
+    spec's path points at: a password file, say)."""
+    text = read_text_regular(path, MAX_BYTES, "a spec")
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    if not declares(text, keys):
+        shown = ", ".join(f"'{k}:'" for k in list(keys)[:3])
+        raise SpecError(
+            Diagnostic(
+                f"not {what}: it has none of the top-level keys {what} has ({shown}, ...): not read",
+                str(path),
+            )
+        )
+    return load_yaml_text(text, str(path))
+
+
+def relocated(err: SpecError, src: SourceMap, path: tuple) -> SpecError:
+    """``err`` (of loading a file a document names at ``path``) with its problems about the file
+    as a whole — no line: a device, a foreign file — located where the document names it."""
+    out = [
+        d if d.line else src.diag(path, f"{d.file}: {d.message}" if d.file else d.message)
+        for d in err.diagnostics
+    ]
+    return SpecError(out)

@@ -30,7 +30,7 @@ import itertools
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal, Optional, Union
+from typing import Any, ClassVar, Literal, Optional, Union
 
 from pydantic import Field, StrictFloat, StrictInt
 
@@ -40,7 +40,7 @@ from ..core import integrators, paths
 from ..core.errors import Collector, Diagnostic, SpecError, did_you_mean
 from ..core.units import ANGLE, DIMENSIONLESS, LENGTH, TIME, VOLTAGE
 from ..core.validation import StrictModel, quantity, validate_document
-from ..core.yamlio import Document, load_yaml
+from ..core.yamlio import Document, load_yaml, relocated
 from ..lang.resolve import load_network
 from ..lang.schedule import ScheduleSpec
 from ..lang.varfile import load_variables
@@ -120,6 +120,7 @@ class SuccessSpec(StrictModel):
 
 
 class ExperimentSpec(StrictModel):
+    file_kind: ClassVar[str] = "an experiment file"
     neurodsl_experiment: Union[StrictInt, str] = 1
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
     description: str = ""
@@ -230,7 +231,10 @@ def _resolve(spec: ExperimentSpec, doc: Document, text: str, base: Path) -> Expe
     net_path = (base / spec.network).resolve() if not Path(spec.network).is_absolute() else Path(spec.network)
     if not net_path.exists():
         raise SpecError(src.diag(("network",), f"no such network spec: {net_path}"))
-    net = load_network(net_path)
+    try:
+        net = load_network(net_path)
+    except SpecError as e:
+        raise relocated(e, src, ("network",)) from None
     names = list(net.variables)
     common = _values(spec.variables, ("variables",), base, names, src, c)
     variants = {}

@@ -21,16 +21,17 @@ a wrong dimension — and located in the file that wrote it.
 from __future__ import annotations
 
 import io
+import math
 from pathlib import Path
-from typing import Optional, Union
+from typing import ClassVar, Optional, Union
 
 import numpy as np
 from pydantic import Field, StrictFloat, StrictInt
 from ruamel.yaml import YAML
 
-from ..core.errors import SpecError, did_you_mean
+from ..core.errors import Collector, SpecError, did_you_mean
 from ..core.outputs import write_atomic
-from ..core.units import dim_name
+from ..core.units import UnitError, dim_name, parse_quantity
 from ..core.validation import StrictModel, validate_document
 from ..core.yamlio import load_yaml
 from .ir import Num
@@ -43,6 +44,7 @@ __all__ = [
     "is_state_file",
     "load_state_file",
     "apply_initial",
+    "check_state_values",
     "state_mapping",
     "state_file_text",
     "write_state_file",
@@ -55,6 +57,8 @@ STATE_FILE = "state.yaml"
 
 class StateFile(StrictModel):
     """A state file: population -> state variable -> value (``neurodsl simulate`` writes ``state.yaml``)."""
+
+    file_kind: ClassVar[str] = "a state file"
 
     description: Optional[str] = None
     network: Optional[str] = Field(None, description="the network the state is of (a name or a path)")
@@ -74,10 +78,24 @@ def is_state_file(data) -> bool:
 def load_state_file(path: str | Path) -> tuple[StateFile, object]:
     """A checked state file and its document (for locating problems); a located error otherwise."""
     p = Path(path)
-    if not p.is_file():
-        raise SpecError(f"{p}: no such state file")
     doc = load_yaml(p)
     return validate_document(doc, StateFile), doc
+
+
+def check_state_values(sf: StateFile, doc) -> None:
+    """Every value of a state file is a finite number or quantity (located errors otherwise) — what
+    can be checked without its network."""
+    c = Collector()
+    for name, states in sf.state.items():
+        for var, raw in states.items():
+            try:
+                q = parse_quantity(raw)
+            except UnitError as e:
+                c.add(doc.source.diag(("state", name, var), str(e)))
+                continue
+            if not math.isfinite(q.value):
+                c.add(doc.source.diag(("state", name, var), f"initial value must be finite, got {raw!r}"))
+    c.raise_if_errors()
 
 
 def apply_initial(
@@ -103,8 +121,11 @@ def _apply_file(path: Path, w: Where, populations: dict[str, Population], models
     try:
         sf, doc = load_state_file(path)
     except SpecError as e:
-        if not path.is_file():
+        d = e.diagnostics[0]
+        if "no such" in d.message:
             scope.report(w, f"state file not found: {path}")
+        elif not d.line:  # about the file as a whole (a device, not a state file): where it is named
+            scope.report(w, f"{path}: {d.message}")
         else:
             scope.collector.extend(e.diagnostics)
         return

@@ -16,12 +16,15 @@ from typing import Any, Optional
 from pydantic import ValidationError
 
 from ..core.errors import Collector, Diagnostic, SpecError, did_you_mean
-from ..core.validation import pydantic_diagnostics
-from ..core.yamlio import Document, SourceMap, load_yaml
+from ..core.validation import not_declared, pydantic_diagnostics
+from ..core.yamlio import Document, SourceMap, load_declared, load_yaml
 from .network import Where
 from .schema import NetworkSpec
 
-__all__ = ["Loader", "Section", "library_docs", "library_models", "map_include_files"]
+__all__ = ["Loader", "Section", "library_docs", "library_models", "map_include_files", "NETWORK_KEYS"]
+
+#: the top-level keys of a network file: a file with none of them is not read as one
+NETWORK_KEYS = tuple(NetworkSpec.model_fields)
 
 
 _LIBRARY_CACHE: dict[str, Any] = {}
@@ -135,10 +138,14 @@ class Loader:
             )
             return []
         try:
-            doc = load_yaml(path)
+            # a file a spec names must declare itself; the one a command is given is parsed first
+            doc = load_declared(path, NETWORK_KEYS, NetworkSpec.file_kind) if where else load_yaml(path)
         except SpecError as e:
-            if where and "no such file" in e.diagnostics[0].message:
+            d = e.diagnostics[0]
+            if where and "no such file" in d.message:
                 self.c.add(where.diag(self.sources, f"included file not found: {path}"))
+            elif where and not d.line:
+                self.c.add(where.diag(self.sources, f"{path}: {d.message}"))  # about the file as a whole
             else:
                 self.c.extend(e.diagnostics)
             return []
@@ -147,6 +154,9 @@ class Loader:
             self.files.append(str(path))
         if not isinstance(doc.data, dict):
             self.c.add(doc.source.diag((), "a network file must be a mapping at the top level"))
+            return []
+        if doc.data and not set(map(str, doc.data)) & set(NETWORK_KEYS):
+            self.c.add(not_declared(doc.file, NetworkSpec))  # any file: not a word of it quoted
             return []
         try:
             spec = NetworkSpec.model_validate(doc.data)

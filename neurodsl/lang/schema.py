@@ -12,7 +12,7 @@ quantity or an expression string such as ``"2 * w_rg"``).
 from __future__ import annotations
 
 import re
-from typing import Any, Literal, Optional, Union
+from typing import Any, ClassVar, Literal, Optional, Union
 
 from pydantic import Field, field_validator, model_validator
 
@@ -297,6 +297,8 @@ class IncludeSpec(StrictModel):
 
 class NetworkSpec(StrictModel):
     """A network file.  Every section is optional; ``include`` merges other files."""
+
+    file_kind: ClassVar[str] = "a neurodsl network file"
 
     neurodsl: Optional[Union[str, int, float]] = Field(None, description="language version, e.g. '1'")
     name: Optional[str] = None

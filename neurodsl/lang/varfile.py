@@ -19,18 +19,21 @@ reported by the network with a did-you-mean when the values are applied.
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
-from typing import Annotated, Optional, Union
+from typing import Annotated, ClassVar, Optional, Union
 
 from pydantic import AfterValidator, Field, StrictFloat, StrictInt
 
 from ..core.errors import Collector, SpecError
-from ..core.validation import StrictModel, validate_document
+from ..core.validation import StrictModel, not_declared, validate_document
 from ..core.yamlio import Document, load_yaml
 
 __all__ = ["VariableFile", "load_variables", "load_variables_document", "is_variable_file"]
 
 Number = Union[StrictInt, StrictFloat]
+#: what a variable's name looks like (a key of the bare form of a variable file)
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_.-]*$")
 
 
 def _finite(x: float) -> float:
@@ -44,6 +47,8 @@ FiniteNumber = Annotated[Number, AfterValidator(_finite)]
 
 class VariableFile(StrictModel):
     """A variable file in its ``variables:`` form (also what ``neurodsl tune`` writes as best.yaml)."""
+
+    file_kind: ClassVar[str] = "a variable file"
 
     description: Optional[str] = None
     variables: dict[str, FiniteNumber] = Field(description="variable name -> value (a finite number)")
@@ -81,6 +86,8 @@ def load_variables_document(doc: Document) -> dict[str, float]:
                 "a variable file is a mapping of variable names to numbers (or has a 'variables:' mapping)",
             )
         )
+    if not all(_NAME.match(str(k)) for k in data):  # not names: any file (not a word of it quoted)
+        raise SpecError(not_declared(doc.file, VariableFile))
     c = Collector()
     out = {}
     for k, v in data.items():

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..core.errors import Collector, Diagnostic, SpecError, did_you_mean
 from ..core.validation import validate_document
-from ..core.yamlio import Document, load_yaml, load_yaml_text
+from ..core.yamlio import Document, load_yaml, load_yaml_text, relocated
 from ..lang.resolve import load_network
 from ..lang.varfile import load_variables
 from .checks import check_fitness, check_tasks
@@ -148,7 +148,10 @@ def _network(spec: TuneSpec, src, base: Path):
         net_path = (base / net_path).resolve()
     if not net_path.exists():
         raise SpecError(src.diag(("network",), f"no such network spec: {net_path}"))
-    return net_path, load_network(net_path)
+    try:
+        return net_path, load_network(net_path)
+    except SpecError as e:
+        raise relocated(e, src, ("network",)) from None
 
 
 def _start_values(spec: TuneSpec, net, base: Path, src, c: Collector) -> dict[str, float]:

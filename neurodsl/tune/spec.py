@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Any, Literal, Optional, Union
+from typing import Any, ClassVar, Literal, Optional, Union
 
 from pydantic import Field, field_validator
 
@@ -358,6 +358,7 @@ ADDITIVE_TERMS = ("locomotion_time", "survival", "distance")
 
 
 class TuneSpec(StrictModel):
+    file_kind: ClassVar[str] = "a tuning spec"
     neurodsl_tune: Optional[Union[int, str]] = Field(None, description="tuning spec version")
     description: Optional[str] = None
     network: str

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated, Any, Literal, Optional, Union
+from typing import Annotated, Any, ClassVar, Literal, Optional, Union
 
 from pydantic import ConfigDict, Field, RootModel, StrictFloat, StrictInt, field_validator
 
@@ -120,6 +120,8 @@ class LegTarget(StrictModel):
 class TargetSpec(StrictModel):
     """A motor-pattern target file (see the module doc); further keys document where it comes from."""
 
+    file_kind: ClassVar[str] = "a target file"
+
     neurodsl_target: Union[StrictInt, str] = Field(TARGET_VERSION, description="target file version")
     kind: Literal["motor_pattern"]
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
@@ -163,6 +165,8 @@ class KinematicsLeg(StrictModel):
 
 class KinematicsSpec(StrictModel):
     """A kinematics target file (``kind: kinematics``): per leg type, joint ranges and gait timing."""
+
+    file_kind: ClassVar[str] = "a target file"
 
     model_config = ConfigDict(extra="allow")
 
