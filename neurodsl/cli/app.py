@@ -14,7 +14,7 @@ import sys
 
 import typer
 
-from ..core.errors import NumericError, SpecError
+from ..core.errors import NumericError, SpecError, SpecWarning
 from . import body, compare, experiment, interchange, network, run, sweep, tune
 
 __all__ = ["app", "main"]
@@ -49,10 +49,26 @@ for _module in COMMAND_MODULES:
     _module.register(app)
 
 
-def main(argv: list[str] | None = None) -> None:
+def _warnings() -> None:
+    """Warnings of neurodsl (:class:`SpecWarning`: a checkpoint without a content hash, a record of
+    other physics) print as ``warning: ...`` lines; glfw's are silenced."""
     import warnings
 
     warnings.filterwarnings("ignore", module="glfw")
+    warnings.filterwarnings("always", category=SpecWarning)
+    shown = warnings.showwarning
+
+    def show(message, category, *args, **kw):
+        if issubclass(category, SpecWarning):
+            print(f"warning: {message}", file=sys.stderr)
+        else:
+            shown(message, category, *args, **kw)
+
+    warnings.showwarning = show
+
+
+def main(argv: list[str] | None = None) -> None:
+    _warnings()
     try:
         rv = app(args=argv, standalone_mode=False)
         if isinstance(rv, int) and not isinstance(rv, bool) and rv != 0:

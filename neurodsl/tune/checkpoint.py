@@ -6,10 +6,15 @@ generation.  It is a NumPy archive read with ``allow_pickle=False``: numeric arr
 the RNG state as integers, names and bounds, the history, the spec text, package versions.  Nothing
 in it names a Python object to build, so a tampered file can at worst be refused.
 
-Every load is validated (:func:`load_checkpoint`): the format version, the keys and their types,
-and the array shapes against the number of parameters; any problem is a :class:`SpecError` naming
-the file and what is wrong.  The pickle checkpoints of format 1 (``checkpoint.pkl``) are not read
-any more: they could run code.
+Every load is validated (:func:`load_checkpoint`): the archive is read member by member within
+declared limits (:func:`neurodsl.core.npzsafe.read_npz`: at most :data:`MAX_BYTES`, a member's
+header must fit its data, no object arrays), its content hash (the member ``digest``, written
+beside the others since format 3) must match, then the format version, the keys and their types,
+the array shapes against the number of parameters, the population inside the bounds and the best
+and last fitness what the history says; any problem is a :class:`SpecError` naming the file and
+what is wrong.  A checkpoint of format 2 (before the hash) is read, with ``unchecked`` set and a
+warning.  The pickle checkpoints of format 1 (``checkpoint.pkl``) are not read any more: they could
+run code.
 
 An optimiser's state is what its :meth:`~neurodsl.tune.optim.Optimizer.state` returns — a JSON
 mapping and a mapping of arrays (CMA-ES keeps the candidates and losses it was told, and is rebuilt
@@ -22,20 +27,37 @@ import io
 import json
 import math
 import time
-import zipfile
+import warnings
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ..core.errors import SpecError
+from ..core.errors import SpecError, SpecWarning
+from ..core.npzsafe import DIGEST, content_hash, read_npz
 from ..core.outputs import write_atomic
 
-__all__ = ["CHECKPOINT", "FORMAT", "json_bytes", "save_checkpoint", "load_checkpoint"]
+__all__ = [
+    "CHECKPOINT",
+    "FORMAT",
+    "json_bytes",
+    "save_checkpoint",
+    "load_checkpoint",
+    "check_optimizer_state",
+    "MAX_POPULATION",
+    "MAX_GENERATIONS",
+]
 
 CHECKPOINT = "checkpoint.npz"
-FORMAT = 2
+FORMAT = 3
+#: formats read: 3 holds its content hash; 2 (before it) is read without an integrity check
+READS = (2, 3)
 _OLD = "checkpoint.pkl"
+#: the largest checkpoint read (bytes, also the most its members may declare in all): a CMA-ES run's
+#: record of every candidate it was told is ~8 bytes x parameters x candidates (4 MB for 5,000 of 80)
+MAX_BYTES = 256 * 1024 * 1024
+#: most members of a checkpoint (the shipped optimisers write fewer than 20)
+MAX_MEMBERS = 256
 
 #: top-level keys of ``meta`` and their JSON types
 _META_TYPES: dict[str, tuple] = {
@@ -96,6 +118,7 @@ def save_checkpoint(
         if v.dtype == object:
             raise TypeError(f"checkpoint array '{k}' is not numeric")
     payload["meta"] = np.array(json.dumps(meta, allow_nan=True, default=_plain))
+    payload[DIGEST] = np.array(content_hash(payload))
     buf = io.BytesIO()
     np.savez(buf, **payload)
     p = Path(out) / CHECKPOINT
@@ -126,12 +149,42 @@ def load_checkpoint(out_dir: str | Path) -> dict[str, Any]:
                 "'initial:' or the network's variables)"
             )
         raise SpecError(f"{d}: no {CHECKPOINT} here (not a tuning directory, or no generation finished yet)")
-    try:
-        with np.load(p, allow_pickle=False) as z:
-            files = {k: z[k] for k in z.files}
-    except (OSError, ValueError, zipfile.BadZipFile, EOFError, KeyError) as e:
-        raise SpecError(f"{p}: not a readable neurodsl checkpoint ({type(e).__name__}: {e})") from None
-    return _validate(p, files)
+    files = read_npz(p, MAX_BYTES, MAX_MEMBERS, "neurodsl checkpoint")
+    out = _validate(p, files)
+    if out["unchecked"]:
+        warnings.warn(
+            f"{p}: written before checkpoints held a content hash (format 2): read without an "
+            "integrity check",
+            SpecWarning,
+            stacklevel=2,
+        )
+    return out
+
+
+def _consistent(meta: dict, files: dict, bad) -> None:
+    """What the parts of a checkpoint say about each other: the population inside the bounds, the
+    best fitness and the last generation's what the history says (a rewritten array or value is
+    refused even in a checkpoint without a content hash)."""
+    lo, hi, pop, fit = files["lo"], files["hi"], files["population"], files["fitness"]
+    if not (np.all(np.isfinite(pop)) and np.all(pop >= lo) and np.all(pop <= hi)):
+        bad("the population is not inside the parameters' bounds")
+    if "best_x" in files and not (np.all(np.isfinite(files["best_x"])) and np.all(files["best_x"] >= lo)):
+        bad("'best_x' is not inside the parameters' bounds")
+    if np.any(np.isposinf(fit)):
+        bad("the fitness holds infinite values")
+    best = meta["best_fitness"]
+    if best is not None and (math.isnan(best) or best == math.inf):
+        bad(f"best fitness {best}")
+    best = None if best is None or best == -math.inf else best  # -inf: nothing succeeded yet
+    if meta["history"]:
+        last = meta["history"][-1]
+        if not isinstance(last, dict):
+            bad("the history's rows are not mappings")
+        ok = np.isfinite(fit)
+        if last.get("best_so_far") != best:
+            bad(f"best fitness {best} is not the history's ({last.get('best_so_far')})")
+        if last.get("best") != (float(np.max(fit[ok])) if ok.any() else None):
+            bad("the last generation's fitness is not the history's")
 
 
 def _validate(p: Path, files: dict[str, np.ndarray]) -> dict[str, Any]:
@@ -146,8 +199,13 @@ def _validate(p: Path, files: dict[str, np.ndarray]) -> dict[str, Any]:
         bad(f"'meta' is not JSON ({e})")
     if not isinstance(meta, dict):
         bad("'meta' is not a mapping")
-    if meta.get("format") != FORMAT:
-        bad(f"format {meta.get('format')!r} (this version reads format {FORMAT})")
+    if meta.get("format") not in READS or isinstance(meta.get("format"), bool):
+        bad(f"format {meta.get('format')!r} (this version reads formats {', '.join(map(str, READS))})")
+    if meta["format"] >= 3:
+        if DIGEST not in files or files[DIGEST].dtype.kind != "U" or files[DIGEST].shape != ():
+            bad("no content hash (the 'digest' member)")
+        if str(files[DIGEST]) != content_hash(files):
+            bad("its content does not match its hash: it was changed after it was written (or is damaged)")
     for k, types in _META_TYPES.items():
         if k not in meta:
             bad(f"'{k}' is missing")
@@ -175,7 +233,9 @@ def _validate(p: Path, files: dict[str, np.ndarray]) -> dict[str, Any]:
         bad("bounds are not finite and increasing")
     if meta["generation"] < 0 or meta["generation"] != len(meta["history"]):
         bad(f"generation {meta['generation']} does not match the history ({len(meta['history'])} rows)")
+    _consistent(meta, files, bad)
     out = dict(meta)
+    out["unchecked"] = meta["format"] < 3  # no content hash to check it against
     out.update({k: files[k] for k in _ARRAYS if k in files})
     out.setdefault("best_x", None)
     out["opt_arrays"] = {k[4:]: v for k, v in files.items() if k.startswith("opt.")}
@@ -183,3 +243,43 @@ def _validate(p: Path, files: dict[str, np.ndarray]) -> dict[str, Any]:
         if v.dtype.kind not in "fiub":
             bad(f"optimiser array '{k}' is not numeric")
     return out
+
+
+#: the most candidates per generation an optimiser holds, and the most generations of a run (the
+#: tuning spec's limits too): 10^5 closed-loop evaluations take days on a workstation
+MAX_POPULATION = 100_000
+MAX_GENERATIONS = 100_000
+
+
+def check_optimizer_state(name: str, meta: dict, arrays: dict, scalars: dict, shapes: dict) -> None:
+    """A :class:`ValueError` naming what is wrong with an optimiser's saved state: ``scalars``
+    (key → type) present and of that type, ``shapes`` (array → shape, ``"n"``/``"d"`` for the
+    population and the number of parameters) present with that shape and finite (NaN allowed in
+    fitness arrays, named with a trailing ``?``)."""
+    if not isinstance(meta, dict) or not isinstance(arrays, dict):
+        raise ValueError(f"{name} state: not a mapping")
+    for k, t in scalars.items():
+        v = meta.get(k)
+        ok = isinstance(v, t) if t is not float else isinstance(v, (int, float))
+        if not ok or isinstance(v, bool):
+            raise ValueError(f"{name} state: '{k}' is {'missing' if k not in meta else repr(v)}")
+    n = meta.get("n")
+    if not 1 <= n <= MAX_POPULATION:
+        raise ValueError(f"{name} state: population {n} (1 to {MAX_POPULATION:,})")
+    d = np.shape(arrays.get("lo"))[0] if np.ndim(arrays.get("lo")) == 1 else None
+    for k, shape in shapes.items():
+        nan_ok, k = k.endswith("?"), k.rstrip("?")
+        if k not in arrays:
+            raise ValueError(f"{name} state: array '{k}' is missing")
+        a = np.asarray(arrays[k])
+        want = tuple({"n": n, "d": d}.get(x, x) for x in shape)
+        if (
+            a.dtype.kind not in "fiu"
+            or a.ndim != len(want)
+            or any(w is not None and w != g for w, g in zip(want, a.shape))
+        ):
+            raise ValueError(f"{name} state: array '{k}' has shape {a.shape}, expected {want}")
+        if not np.all(np.isfinite(a) | (np.isnan(a) if nan_ok else False)):
+            raise ValueError(f"{name} state: array '{k}' holds non-finite values")
+    if "generation" in meta and meta["generation"] < 0:
+        raise ValueError(f"{name} state: generation {meta['generation']}")

@@ -33,9 +33,13 @@ from __future__ import annotations
 
 import abc
 import copy
+import math
 from typing import Optional
 
 import numpy as np
+
+from .checkpoint import check_optimizer_state
+from .operators import blx_alpha, generation_rng, initial_population, roulette_probabilities
 
 __all__ = [
     "Optimizer",
@@ -47,75 +51,6 @@ __all__ = [
     "initial_population",
     "generation_rng",
 ]
-
-
-def generation_rng(seed: int, generation: int) -> np.random.Generator:
-    """The random stream of one generation (child ``generation`` of the run's SeedSequence)."""
-    return np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(generation,))))
-
-
-def roulette_probabilities(f: np.ndarray) -> np.ndarray:
-    """Selection probabilities of a roulette wheel on fitness ``f`` (NaN = failed, the worst)."""
-    f = np.asarray(f, float)
-    ok = np.isfinite(f)
-    if not ok.any():
-        return np.full(len(f), 1.0 / len(f))
-    fmin = f[ok].min()
-    g = np.where(ok, f, fmin)
-    w = g - fmin if fmin < 0 else g
-    s = w.sum()
-    if not np.isfinite(s) or s <= 0:
-        return np.full(len(f), 1.0 / len(f))
-    return w / s
-
-
-def blx_alpha(
-    p1: np.ndarray,
-    p2: np.ndarray,
-    alpha: float,
-    locus_rate: float,
-    rng: np.random.Generator,
-    lo: Optional[np.ndarray] = None,
-    hi: Optional[np.ndarray] = None,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Two children of parents ``p1``, ``p2``: crossed loci by BLX-α, the rest inherited.
-
-    Returns ``(child1, child2, crossed_mask)``; children are clipped to ``[lo, hi]`` when given."""
-    p1, p2 = np.asarray(p1, float), np.asarray(p2, float)
-    d = p1.size
-    cross = rng.random(d) < locus_rate
-    a, b = np.minimum(p1, p2), np.maximum(p1, p2)
-    span = b - a
-    low, high = a - alpha * span, b + alpha * span
-    u1, u2 = rng.random(d), rng.random(d)
-    c1 = np.where(cross, low + u1 * (high - low), p1)
-    c2 = np.where(cross, low + u2 * (high - low), p2)
-    if lo is not None:
-        c1, c2 = np.clip(c1, lo, hi), np.clip(c2, lo, hi)
-    return c1, c2, cross
-
-
-def initial_population(
-    lo,
-    hi,
-    x0,
-    n: int,
-    rng: np.random.Generator,
-    distribution: str = "gaussian",
-    spread: float = 0.1,
-    relative_to: str = "range",
-    include_current: bool = True,
-) -> np.ndarray:
-    lo, hi, x0 = (np.asarray(v, float) for v in (lo, hi, x0))
-    scale = spread * ((hi - lo) if relative_to == "range" else np.abs(x0))
-    if distribution == "gaussian":
-        X = x0 + rng.normal(size=(n, x0.size)) * scale
-    else:
-        X = x0 + rng.uniform(-1.0, 1.0, size=(n, x0.size)) * scale
-    X = np.clip(X, lo, hi)
-    if include_current and n:
-        X[0] = x0
-    return X
 
 
 class Optimizer(abc.ABC):
@@ -201,6 +136,25 @@ class GA(Optimizer):
         )
         self.F_known = np.full(self.n, np.nan)
         self.rng_state = rng.bit_generator.state
+
+    _SCALARS = {"n": int, "seed": int, "elites": int, "alpha": float, "locus_rate": float}
+    _SCALARS.update({"pair_rate": float, "generation": int, "best_f": float})
+
+    @classmethod
+    def from_state(cls, meta: dict, arrays: dict):
+        """The GA of a checkpoint, its state checked first (a :class:`ValueError` says what is wrong)."""
+        shapes = {"lo": ("d",), "hi": ("d",), "x0": ("d",), "X": ("n", "d"), "F_known?": ("n",)}
+        check_optimizer_state("GA", meta, arrays, cls._SCALARS, shapes)
+        if not (
+            0 <= meta["elites"] <= meta["n"] and 0 <= meta["locus_rate"] <= 1 and 0 <= meta["pair_rate"] <= 1
+        ):
+            raise ValueError("GA state: elites, locus_rate or pair_rate out of range")
+        if not (math.isfinite(meta["alpha"]) and meta["alpha"] >= 0):
+            raise ValueError(f"GA state: alpha {meta['alpha']}")
+        X, lo, hi = (np.asarray(arrays[k], float) for k in ("X", "lo", "hi"))
+        if not (np.all(lo < hi) and np.all(X >= lo) and np.all(X <= hi)):
+            raise ValueError("GA state: the population is not inside the bounds")
+        return super().from_state(meta, arrays)
 
     def ask(self) -> np.ndarray:
         return self.X.copy()
@@ -334,6 +288,20 @@ class CMAES(Optimizer):
     def from_state(cls, meta: dict, arrays: dict):
         """A fresh CMA-ES from the same seed, told the same losses: the same state, bit for bit
         (each generation's candidates are checked against the recorded ones)."""
+        shapes = {
+            "lo": ("d",),
+            "hi": ("d",),
+            "x0": ("d",),
+            "tells_z": (None, "n", "d"),
+            "tells_loss?": (None, "n"),
+        }
+        check_optimizer_state(
+            "CMA-ES", meta, arrays, {"n": int, "seed": int, "sigma0": float, "generation": int}, shapes
+        )
+        if not (math.isfinite(meta["sigma0"]) and meta["sigma0"] > 0) or not np.all(
+            arrays["lo"] < arrays["hi"]
+        ):
+            raise ValueError("CMA-ES state: sigma0 or the bounds out of range")
         obj = cls(
             arrays["lo"],
             arrays["hi"],
@@ -358,7 +326,7 @@ class CMAES(Optimizer):
             obj._pending = None
             obj.generation += 1
         obj.tells_z, obj.tells_loss = Z.copy(), L.copy()
-        obj.best_f = float(meta["best_f"])
+        obj.best_f = float(meta.get("best_f", -math.inf))
         obj.best_x = np.array(arrays["best_x"], float) if "best_x" in arrays else None
         obj.rng_state = meta.get("rng_state")
         return obj

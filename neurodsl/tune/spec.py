@@ -39,6 +39,7 @@ from ..body.task_options import MAX_SUPPORT
 from ..core.errors import did_you_mean
 from ..core.units import ANGLE, DIMENSIONLESS, LENGTH, TIME, VOLTAGE
 from ..core.validation import StrictModel, quantity
+from .checkpoint import MAX_GENERATIONS, MAX_POPULATION
 from .optim import OPTIMIZERS
 
 __all__ = [
@@ -93,8 +94,8 @@ class OptimizerSpec(StrictModel):
     """The optimiser and its settings; ``method`` names one of :data:`neurodsl.tune.optim.OPTIMIZERS`."""
 
     method: str = Field("ga", description="an optimiser of neurodsl.tune.optim.OPTIMIZERS: ga or cmaes")
-    population: int = Field(300, ge=2)
-    generations: int = Field(50, ge=1)
+    population: int = Field(300, ge=2, le=MAX_POPULATION)
+    generations: int = Field(50, ge=1, le=MAX_GENERATIONS)
     seed: int = 0
     elites: int = Field(2, ge=0)
     alpha: float = Field(0.5, ge=0, description="BLX-alpha: children in [lo - a I, hi + a I]")

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from neurodsl.core.errors import SpecError
+from neurodsl.core.npzsafe import content_hash
 from neurodsl.tune.checkpoint import CHECKPOINT, FORMAT, load_checkpoint, save_checkpoint
 from neurodsl.tune.optim import CMAES, GA
 
@@ -26,7 +27,7 @@ def _meta(**over):
         "seed": 0,
         "names": ["a", "b"],
         "fixed": {},
-        "history": [{"generation": 0}],
+        "history": [{"generation": 0, "best": 3.0, "best_so_far": 1.5}],
         "spec_text": "x",
         "spec_file": "t.yaml",
         "spec_base": ".",
@@ -136,6 +137,7 @@ def test_corrupted_checkpoints_are_refused_with_the_reason(tmp_path, case, match
             files["hi"] = np.array([1.0, -1.0])
         elif case == "int_population":
             files["population"] = np.zeros((4, 2), dtype=np.int64)
+        files["digest"] = np.array(content_hash(files))  # consistent, so the checks behind the hash run
         np.savez(path, **files)
     with pytest.raises(SpecError, match=match):
         load_checkpoint(tmp_path)
