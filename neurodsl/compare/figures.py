@@ -3,12 +3,12 @@ the tuning histories."""
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import numpy as np
 
 from ..core.outputs import save_figure
+from ..tune.records import load_history
 
 __all__ = ["plot_comparison", "plot_limb_run", "plot_tuning_histories"]
 
@@ -161,14 +161,14 @@ def plot_tuning_histories(tune_dir: Path, path: Path) -> Path:
 
     fig, ax = plt.subplots(figsize=(7, 3.2))
     for i, d in enumerate(sorted(p for p in tune_dir.iterdir() if (p / "history.csv").exists())):
-        with (d / "history.csv").open() as f:
-            rows = list(csv.DictReader(f))
-        g = [int(r["generation"]) for r in rows]
+        rows = load_history(d / "history.csv")
+        g = [r["generation"] for r in rows]
         c = f"C{i}"
-        ax.plot(g, [float(r["best_so_far"]) for r in rows], color=c, lw=1.5, label=f"{d.name} best")
+        nan = lambda v: np.nan if v is None else v  # noqa: E731
+        ax.plot(g, [nan(r["best_so_far"]) for r in rows], color=c, lw=1.5, label=f"{d.name} best")
         ax.plot(
             g,
-            [float(r["mean"]) if r["mean"] not in ("", "nan") else np.nan for r in rows],
+            [nan(r["mean"]) for r in rows],
             color=c,
             lw=0.8,
             ls="--",

@@ -20,7 +20,6 @@ common gait and the fraction of cycles in the PF order.
 
 from __future__ import annotations
 
-import csv
 import json
 import time
 from collections import Counter
@@ -36,6 +35,7 @@ from ..experiments.report import load_results
 from ..graph.counts import structure
 from ..integrate.results import package_versions
 from ..lang.resolve import load_network
+from ..tune.records import load_history
 from .motor_figures import motor_figures
 from .study_figures import study_figures
 from .study_spec import Study, Topology, load_study
@@ -159,16 +159,16 @@ def _rel(p: Path) -> str:
 def _tuning_record(t: Topology) -> dict:
     stages, seen = [], 0
     for d in t.tuning:
-        with (d / "history.csv").open() as f:
-            rows = list(csv.DictReader(f))
-        evaluated = [int(r["evaluated"]) for r in rows]
-        best = [float(r["best_so_far"]) for r in rows]
+        rows = load_history(d / "history.csv")  # checked when the study was loaded
+        evaluated = [r["evaluated"] for r in rows]
+        best = [r["best_so_far"] for r in rows]
+        known = [b for b in best if b is not None]
         stages.append(
             {
                 "dir": _rel(d),
                 "generations": len(rows),
                 "candidates": int(sum(evaluated)),
-                "best_fitness": max(best) if best else None,
+                "best_fitness": max(known) if known else None,
                 "curve": [[seen + int(c), b] for c, b in zip(np.cumsum(evaluated), best)],
             }
         )

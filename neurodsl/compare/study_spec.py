@@ -39,6 +39,7 @@ from ..experiments.spec import load_experiment
 from ..lang.resolve import load_network
 from ..lang.varfile import load_variables
 from ..tune.problem import load_tune_spec
+from ..tune.records import load_record
 
 __all__ = ["StudySpec", "Study", "Topology", "load_study"]
 
@@ -128,7 +129,7 @@ def load_study(path: str | Path) -> Study:
                     )
                 )
     c.raise_if_errors()
-    return Study(spec, src.file, p.read_text(encoding="utf-8"), topologies, experiments, c.warnings)
+    return Study(spec, src.file, doc.text, topologies, experiments, c.warnings)
 
 
 def _topology(key: str, ts: TopologySpec, base: Path, src, c: Collector) -> Optional[Topology]:
@@ -146,20 +147,18 @@ def _topology(key: str, ts: TopologySpec, base: Path, src, c: Collector) -> Opti
         )
         return None
     dirs, values, fitness = [], {}, None
-    for i, d in enumerate(ts.tuning):
-        dp = (base / d).resolve()
-        missing = [f for f in ("best.yaml", "history.csv") if not (dp / f).is_file()]
-        if missing:
-            c.add(
-                src.diag(
-                    ("topologies", key, "tuning", i), f"{dp} is not a finished tuning run (no {missing[0]})"
-                )
-            )
+    for i, d in enumerate(ts.tuning):  # each record read and checked now, before anything runs
+        dp, where = (base / d).resolve(), ("topologies", key, "tuning", i)
+        if not dp.is_dir():
+            c.add(src.diag(where, f"{dp} is not a finished tuning run (not a folder)"))
+            continue
+        try:
+            values, fitness, _ = load_record(dp)
+        except SpecError as e:
+            c.add(src.diag(where, f"{dp} is not a finished tuning run (its records: below)"))
+            c.extend(e.diagnostics)
             continue
         dirs.append(dp)
-    if dirs and len(dirs) == len(ts.tuning):
-        values = load_variables(dirs[-1] / "best.yaml")
-        fitness = _best_fitness(dirs[-1] / "best.yaml")
     if ts.values is not None:
         values = _values_file(key, ts.values, base, src, c)
     stages = [
@@ -199,12 +198,6 @@ def _stage(key: str, kind: str, i: int, x: str, net: Path, base: Path, src, c: C
     if Path(pr.network_path).resolve() != net:
         c.add(src.diag(where, f"{p.name} tunes {pr.network_path}, not this topology's network {net}"))
     return p
-
-
-def _best_fitness(best: Path) -> Optional[float]:
-    data = load_yaml(best).data
-    f = data.get("fitness") if isinstance(data, dict) else None
-    return float(f) if isinstance(f, (int, float)) else None
 
 
 def _experiment(i: int, x: str, base: Path, src, c: Collector) -> Optional[Path]:

@@ -17,7 +17,6 @@ muscle (:func:`motor_report`), the motoneuron phases the topology cannot produce
 
 from __future__ import annotations
 
-import csv
 import math
 from pathlib import Path
 from typing import Callable, Optional
@@ -30,6 +29,7 @@ from ..lang.varfile import load_variables
 from ..tune.checkpoint import CHECKPOINT, load_checkpoint
 from ..tune.motor import absolute_options, build_stage, fit_of
 from ..tune.problem import load_tune_spec
+from ..tune.records import load_history
 from ..tune.run import resume_tuning, run_tuning
 
 __all__ = [
@@ -57,10 +57,7 @@ def stage_dir(out: Path, topology: str, seed: int, spec: Path) -> Path:
 
 def _history(d: Path) -> list[dict]:
     p = d / "history.csv"
-    if not p.is_file():
-        return []
-    with p.open() as f:
-        return list(csv.DictReader(f))
+    return load_history(p) if p.exists() else []
 
 
 def _generations_of(spec: Path) -> int:
