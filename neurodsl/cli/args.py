@@ -15,6 +15,7 @@ from typing import List, Optional
 import typer
 
 from ..core.errors import SpecError
+from ..core.integrators import MAX_DURATION_S  # the longest run a command accepts
 
 __all__ = [
     "parse_key_values",
@@ -27,9 +28,6 @@ __all__ = [
     "nonnegative",
     "MAX_DURATION_S",
 ]
-
-#: the longest run a command accepts (s): a day of simulated time
-MAX_DURATION_S = 86400.0
 
 
 def echo_json(obj) -> None:

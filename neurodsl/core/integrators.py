@@ -25,7 +25,39 @@ __all__ = [
     "get",
     "check_method",
     "methods_help",
+    "MAX_DURATION_S",
+    "MAX_STEPS",
+    "MAX_SUBSTEPS",
+    "run_length_problem",
 ]
+
+#: the longest run (simulated seconds): a day
+MAX_DURATION_S = 86400.0
+#: the most integration steps of one run (duration / dt x substeps): about a day of simulated time
+#: at the shipped 1 ms x 4, hours of computing; more is a typo (a dt of 1e-9 ms), not a run
+MAX_STEPS = 1e9
+#: the most integrator steps per macro step
+MAX_SUBSTEPS = 10_000
+
+
+def run_length_problem(duration_ms: float, dt_ms: float, substeps: int = 1) -> str | None:
+    """What is wrong with a run of ``duration_ms`` at ``dt_ms`` x ``substeps`` (too long, too many
+    steps, a step longer than the run), or None."""
+    if duration_ms > MAX_DURATION_S * 1000.0:
+        return f"{duration_ms / 1000:g} s is more than the {MAX_DURATION_S:g} s a run may take"
+    if not 1 <= substeps <= MAX_SUBSTEPS:
+        return f"substeps must be 1 to {MAX_SUBSTEPS:,}, got {substeps}"
+    if dt_ms > duration_ms:
+        return (
+            f"a step of {dt_ms:g} ms is longer than the run ({duration_ms:g} ms): nothing would be integrated"
+        )
+    n = duration_ms / dt_ms * substeps
+    if n > MAX_STEPS:
+        return (
+            f"{duration_ms:g} ms at a step of {dt_ms:g} ms x {substeps} substeps is {n:.3g} integration "
+            f"steps, more than the {MAX_STEPS:.0e} a run may take"
+        )
+    return None
 
 
 @dataclass(frozen=True)

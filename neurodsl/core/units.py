@@ -25,12 +25,43 @@ not match is an error (:class:`UnitError`).
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 
 from .errors import did_you_mean
 
-__all__ = ["Dim", "Quantity", "UnitError", "parse_quantity", "parse_unit", "DIMENSIONLESS", "dim_name"]
+__all__ = [
+    "Dim",
+    "Quantity",
+    "UnitError",
+    "parse_quantity",
+    "parse_unit",
+    "DIMENSIONLESS",
+    "dim_name",
+    "MAX_MAGNITUDE",
+    "magnitude_problem",
+]
+
+#: the largest magnitude a number of a network may have in the canonical units (ms, mV, pF, nS,
+#: pA; a dimensionless number — a weight, a gain, a gating variable — as it is): a million times
+#: the scale of any neuron model (tens of mV, pA to nA, time constants of ms to minutes), far
+#: past where a value means anything, yet short of where float arithmetic on it overflows
+MAX_MAGNITUDE = 1e9
+
+
+def magnitude_problem(v: float) -> str | None:
+    """What is wrong with ``v`` as a number of a network (not finite, or over
+    :data:`MAX_MAGNITUDE`), or None."""
+    if not math.isfinite(v):
+        return f"not a finite number ({v})"
+    if abs(v) > MAX_MAGNITUDE:
+        return (
+            f"{v:g} is larger in magnitude than the {MAX_MAGNITUDE:g} a network's numbers may be "
+            "(in ms, mV, pF, nS, pA)"
+        )
+    return None
+
 
 BASES = ("T", "V", "I", "L", "M", "F", "A")  # time, voltage, current, length, mass, force, angle
 

@@ -84,6 +84,9 @@ def simulate(
     seed = sim.seed if seed is None else seed
     if dt_ms <= 0 or duration_ms <= 0:
         raise SpecError("duration and dt must be positive")
+    problem = integrators.run_length_problem(duration_ms, dt_ms, substeps)
+    if problem is not None:
+        raise SpecError(problem)
     nsteps = int(round(duration_ms / dt_ms))
     sampling = Sampling.from_monitors(cn, dt_ms)
     Y = (

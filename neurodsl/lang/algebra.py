@@ -7,12 +7,14 @@ substitution, and keep the trees small by folding constants.
 
 from __future__ import annotations
 
+import math
 from typing import Mapping
 
 from .functions import MATH_FUNCTIONS
 from .ir import Bin, BoolOp, Call, Cmp, Expr, IfElse, Num, Sym, Un, children
+from .numeric import evaluate
 
-__all__ = ["free_symbols", "substitute", "simplify"]
+__all__ = ["free_symbols", "substitute", "simplify", "overflowing_constant"]
 
 
 def free_symbols(e: Expr) -> set[str]:
@@ -54,6 +56,22 @@ _BIN_PY = {
     "**": lambda a, b: a**b,
     "%": lambda a, b: a % b,
 }
+
+
+def overflowing_constant(e: Expr) -> Expr | None:
+    """The outermost part of ``e`` that uses no name and is not a finite number (``10**400``,
+    ``exp(1000)``, ``1/0``), else None: an equation that holds one is wrong at every state."""
+    if not free_symbols(e):
+        try:
+            v = float(evaluate(e, {}))
+        except (ZeroDivisionError, OverflowError, ValueError, TypeError, KeyError):
+            v = math.nan
+        return None if math.isfinite(v) else e
+    for c in children(e):
+        bad = overflowing_constant(c)
+        if bad is not None:
+            return bad
+    return None
 
 
 def simplify(e: Expr) -> Expr:

@@ -87,9 +87,15 @@ class BindingSections:
         problem = integrators.check_method(sim.method)
         if problem is not None:
             self.scope.report(sw.child("method"), problem)
+        ms = {}
         for key in ("duration", "dt"):
-            v = time_ms(getattr(sim, key), sw.child(key), self.scope, what=key)
+            v = ms[key] = time_ms(getattr(sim, key), sw.child(key), self.scope, what=key)
             if v is not None and v <= 0:
                 self.scope.report(sw.child(key), f"{key} must be positive")
+                ms[key] = None
         if sim.substeps < 1:
             self.scope.report(sw.child("substeps"), "substeps must be greater than or equal to 1")
+        elif ms["duration"] is not None and ms["dt"] is not None:
+            problem = integrators.run_length_problem(ms["duration"], ms["dt"], sim.substeps)
+            if problem is not None:
+                self.scope.report(sw, problem)

@@ -1,6 +1,7 @@
 """Checks of a resolved network as a whole, once every name is known: every number it holds is
-finite at the spec's variable values (a weight of ``.nan`` or ``10**400`` is an error at its line,
-not a simulation that blows up later), and a file that defines no population says so.
+finite and at most :data:`~neurodsl.core.units.MAX_MAGNITUDE` in canonical units at the spec's
+variable values (a weight of ``.nan``, ``10**400`` or ``1e300`` is an error at its line, not a
+simulation that blows up later), and a file that defines no population says so.
 """
 
 from __future__ import annotations
@@ -8,6 +9,7 @@ from __future__ import annotations
 import math
 
 from ..core.errors import Collector, Diagnostic, did_you_mean
+from ..core.units import magnitude_problem
 from .network import ResolvedNetwork, Where
 from .numeric import evaluate
 
@@ -19,8 +21,13 @@ def _finite(expr, env, where: Where | None, what: str, net: ResolvedNetwork, c: 
         v = float(evaluate(expr, env))
     except (ZeroDivisionError, OverflowError, ValueError, TypeError, KeyError):
         v = math.nan
-    if not math.isfinite(v):
-        msg = f"{what} is not a finite number at the spec's values ({v})"
+    problem = magnitude_problem(v)
+    if problem is not None:
+        msg = (
+            f"{what} is not a finite number at the spec's values ({v})"
+            if not math.isfinite(v)
+            else f"{what} at the spec's values: {problem}"
+        )
         c.add(where.diag(net.sources, msg) if where is not None else Diagnostic(msg))
 
 

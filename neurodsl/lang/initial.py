@@ -31,7 +31,7 @@ from ruamel.yaml import YAML
 
 from ..core.errors import Collector, SpecError, did_you_mean
 from ..core.outputs import write_atomic
-from ..core.units import UnitError, dim_name, parse_quantity
+from ..core.units import UnitError, dim_name, magnitude_problem, parse_quantity
 from ..core.validation import StrictModel, validate_document
 from ..core.yamlio import load_yaml
 from .ir import Num
@@ -95,6 +95,8 @@ def check_state_values(sf: StateFile, doc) -> None:
                 continue
             if not math.isfinite(q.value):
                 c.add(doc.source.diag(("state", name, var), f"initial value must be finite, got {raw!r}"))
+            elif magnitude_problem(q.value):
+                c.add(doc.source.diag(("state", name, var), f"initial value: {magnitude_problem(q.value)}"))
     c.raise_if_errors()
 
 

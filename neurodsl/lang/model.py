@@ -22,14 +22,15 @@ from ..core.units import (
     Dim,
     UnitError,
     dim_name,
+    magnitude_problem,
     parse_quantity,
     parse_unit,
 )
-from .algebra import free_symbols
+from .algebra import free_symbols, overflowing_constant
 from .calculus import diff
 from .dims import infer_dim
 from .expr import parse_equation, parse_expr
-from .ir import Expr, ExprError, Un
+from .ir import Expr, ExprError, Un, to_text
 from .model_ir import ModelIR
 
 __all__ = ["ModelIR", "build_model", "RESERVED"]
@@ -216,6 +217,9 @@ class _ModelBuilder:
                         raise UnitError(
                             f"value has dimension {dim_name(q.dim)} but unit '{unit}' is a {dim_name(ud)}"
                         )
+                problem = magnitude_problem(q.value)
+                if problem is not None:
+                    self.err(("parameters", p), problem)  # kept, so that its uses are not unknown names
                 self.param_names.append(p)
                 self.defaults[p] = q.value
                 self.pdims[p] = d
@@ -298,6 +302,12 @@ class _ModelBuilder:
                 ok = False
         return ok
 
+    def check_constants(self, e: Expr, path: tuple) -> None:
+        """No part of ``e`` without names is infinite or not a number (``10**400``, ``exp(1000)``)."""
+        bad = overflowing_constant(e)
+        if bad is not None:
+            self.err(path, f"'{to_text(bad)}' is not a finite number: the expression is wrong at every state")
+
     def derived_dims(self) -> None:
         """The dimension of each derived term, in dependency order."""
         self.tainted = set(self.bad_dims)
@@ -308,6 +318,7 @@ class _ModelBuilder:
                 self.tainted.add(dn)
                 self.dims[dn] = DIMENSIONLESS
             elif self.check_symbols(e, ("derived", dn)):
+                self.check_constants(e, ("derived", dn))
                 try:
                     self.dims[dn] = _fixdim(infer_dim(e, self.dims))
                 except ExprError as ex:
@@ -343,6 +354,7 @@ class _ModelBuilder:
                 self.rhs[var] = e
                 continue
             self._check_rate_dim(var, e, i)
+            self.check_constants(e, ("equations", i))
             self.rhs[var] = e
         for s in self.state_names:
             if s not in self.rhs and not equation_failed:  # a broken equation may be the missing one
@@ -371,6 +383,7 @@ class _ModelBuilder:
         try:
             out_expr = parse_expr(text)
             if self.check_symbols(out_expr, ("output",)) and not free_symbols(out_expr) & self.tainted:
+                self.check_constants(out_expr, ("output",))
                 infer_dim(out_expr, self.dims)
         except ExprError as ex:
             self.err(("output",), str(ex))

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any, NamedTuple, Optional
 
 from ..core.errors import Diagnostic, SpecError, did_you_mean
-from ..core.units import Dim
+from ..core.units import Dim, magnitude_problem
 from ..core.yamlio import SourceMap
 from .algebra import free_symbols
 from .ir import Expr
@@ -227,10 +227,16 @@ class ResolvedNetwork:
                 if name in overrides
                 else float(evaluate(self.variables[name].expr, env))
             )
-            if not math.isfinite(env[name]):
+            problem = magnitude_problem(env[name])
+            if problem is not None:
                 v = self.variables[name]
-                msg = f"variable '{name}' evaluates to {env[name]} (not a finite number)"
-                raise SpecError(v.where.diag(self.sources, msg) if v.where else msg)
+                given = " (the value given for it)" if name in overrides else ""
+                msg = (
+                    f"variable '{name}'{given} evaluates to {env[name]} (not a finite number)"
+                    if not math.isfinite(env[name])
+                    else f"variable '{name}'{given}: {problem}"
+                )
+                raise SpecError(v.where.diag(self.sources, msg) if v.where and not given else msg)
         return env
 
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Optional
 
 from ..core.errors import Collector, did_you_mean
-from ..core.units import TIME, Dim, UnitError, parse_quantity, parse_unit
+from ..core.units import MAX_MAGNITUDE, TIME, Dim, UnitError, magnitude_problem, parse_quantity, parse_unit
 from ..core.yamlio import SourceMap
 from .algebra import free_symbols, substitute
 from .dims import FLEX, infer_dim
@@ -328,5 +328,8 @@ def finite_quantity(raw, w: Where, scope: Scope, what: str, hint: str = ""):
         return None
     if not math.isfinite(q.value):
         scope.report(w, f"{what} must be finite, got {raw!r}")
+        return None
+    if abs(q.value) > MAX_MAGNITUDE:
+        scope.report(w, f"{what}: {magnitude_problem(q.value)}")
         return None
     return q

@@ -26,6 +26,7 @@ from typing import Annotated, ClassVar, Optional, Union
 from pydantic import AfterValidator, Field, StrictFloat, StrictInt
 
 from ..core.errors import Collector, SpecError
+from ..core.units import MAX_MAGNITUDE, magnitude_problem
 from ..core.validation import StrictModel, not_declared, validate_document
 from ..core.yamlio import Document, load_yaml
 
@@ -39,6 +40,8 @@ _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_.-]*$")
 def _finite(x: float) -> float:
     if not math.isfinite(x):
         raise ValueError(f"must be a finite number, got {x}")
+    if abs(x) > MAX_MAGNITUDE:
+        raise ValueError(magnitude_problem(x))
     return x
 
 
@@ -93,6 +96,9 @@ def load_variables_document(doc: Document) -> dict[str, float]:
     for k, v in data.items():
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
             c.add(doc.source.diag((k,), f"expected a finite number, got {v!r}"))
+            continue
+        if abs(v) > MAX_MAGNITUDE:
+            c.add(doc.source.diag((k,), magnitude_problem(v)))
             continue
         out[str(k)] = float(v)
     c.raise_if_errors()
