@@ -1,10 +1,13 @@
 """Writing outputs safely: one writer per output directory, every file written whole, clear errors.
 
-:func:`claim` takes a directory for one process for as long as it writes there (a lock file
-``.neurodsl.lock`` made with ``O_EXCL``, holding the process id and host); a second writer is
-refused with a message naming the first, and a lock left by a process that no longer runs is taken
-over.  :func:`write_atomic` writes a file so that readers see the old version or the new one, never
-a part (a temporary file in the same directory, fsync, ``os.replace``); a full disk or a read-only
+:func:`claim` takes a directory for one process for as long as it writes there: the lock file
+``.neurodsl.lock`` held with an exclusive ``flock`` (the system drops it when its holder ends, however
+it ends) and naming the process and host.  A second writer is refused as long as the first holds
+it — also in the moment between taking the lock and writing its name into the file, so an empty or
+half-written lock cannot be taken as stale — with a message naming the first; a lock file nobody
+holds (left by a process that died) is taken over.  :func:`write_atomic` writes a file so that
+readers see the old version or the new one, never a part (a temporary file in the same directory,
+fsync, ``os.replace``); a full disk or a read-only
 directory is a :class:`~neurodsl.core.errors.SpecError` naming the path, and no temporary file is
 left behind.  :func:`new_run_id` makes the id that a run writes into each of its files, so that
 readers can tell files of two runs apart.
@@ -14,6 +17,7 @@ from __future__ import annotations
 
 import contextlib
 import errno
+import fcntl
 import io
 import json
 import os
@@ -70,52 +74,92 @@ def _alive(pid: int) -> bool:
     return True
 
 
+#: the output directories this process holds: lock path -> open descriptor (holding the flock)
+_HELD: dict[str, int] = {}
+
+
+def _info(fd: int) -> dict:
+    """What a lock file says about its holder (``{}`` if it says nothing readable yet)."""
+    try:
+        os.lseek(fd, 0, os.SEEK_SET)
+        other = json.loads(os.read(fd, 4096) or b"{}")
+    except (OSError, ValueError):
+        return {}
+    return other if isinstance(other, dict) else {}
+
+
+def _refused(d: Path, other: dict) -> SpecError:
+    who = (
+        f"{other.get('what', 'a run')}, pid {other.get('pid')} on {other.get('host')}, "
+        f"since {other.get('since')}"
+        if other
+        else "a process that has just taken it and not yet said which"
+    )
+    return SpecError(
+        f"{d}: another process is writing here ({who}); wait for it or choose another output directory"
+    )
+
+
+def _take(lock: Path, d: Path, me: dict) -> int:
+    """An open descriptor of ``lock`` holding its exclusive ``flock``, with ``me`` written in."""
+    for _ in range(20):
+        try:
+            fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
+        except OSError as e:
+            raise _os_error(d, e, "write into the output directory") from None
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:  # held: by a live process, whatever the file says so far
+            other = _info(fd)
+            os.close(fd)
+            raise _refused(d, other) from None
+        try:
+            same = os.fstat(fd).st_ino == os.stat(lock).st_ino
+        except FileNotFoundError:
+            same = False
+        if not same:  # its holder removed it as we opened it: take the file now at the path
+            os.close(fd)
+            continue
+        other = _info(fd)
+        if (  # a lock of an earlier neurodsl (no flock) whose writer still runs on this host
+            other.get("host") == me["host"]
+            and isinstance(other.get("pid"), int)
+            and other["pid"] != me["pid"]
+            and _alive(other["pid"])
+        ):
+            os.close(fd)
+            raise _refused(d, other)
+        os.ftruncate(fd, 0)
+        os.lseek(fd, 0, os.SEEK_SET)
+        os.write(fd, json.dumps(me).encode())
+        os.fsync(fd)
+        return fd
+    raise SpecError(f"{d}: could not take the output directory")  # pragma: no cover - a race lost 20 times
+
+
 @contextlib.contextmanager
 def claim(d: str | Path, what: str = "run") -> Iterator[Path]:
     """Hold the output directory ``d`` for this process while the block runs (see the module doc)."""
     d = ensure_dir(d)
     lock = d / LOCK_NAME
+    key = str(lock.resolve())
+    if key in _HELD:  # this process holds it already (a save inside a claimed run)
+        yield d
+        return
     me = {
         "pid": os.getpid(),
         "host": socket.gethostname(),
         "what": what,
         "since": time.strftime("%Y-%m-%dT%H:%M:%S"),
     }
-    for _ in range(2):
-        try:
-            fd = os.open(lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
-        except FileExistsError:
-            try:
-                other = json.loads(lock.read_text())
-            except (OSError, ValueError):
-                other = {}
-            if other.get("host") == me["host"] and other.get("pid") == me["pid"]:
-                yield d  # this process holds it already (a save inside a claimed run)
-                return
-            stale = (
-                other.get("host") == me["host"]
-                and isinstance(other.get("pid"), int)
-                and not _alive(other["pid"])
-            )
-            if stale or not other:
-                lock.unlink(missing_ok=True)  # left by a process that died: take it over
-                continue
-            raise SpecError(
-                f"{d}: another process is writing here ({other.get('what', 'a run')}, pid "
-                f"{other.get('pid')} on {other.get('host')}, since {other.get('since')}); wait for "
-                f"it or choose another output directory"
-            ) from None
-        except OSError as e:
-            raise _os_error(d, e, "write into the output directory") from None
-        with os.fdopen(fd, "w") as fh:
-            json.dump(me, fh)
-        break
-    else:  # pragma: no cover - a race lost twice
-        raise SpecError(f"{d}: could not take the output directory")
+    fd = _HELD[key] = _take(lock, d, me)
     try:
         yield d
     finally:
-        lock.unlink(missing_ok=True)
+        del _HELD[key]
+        with contextlib.suppress(OSError):
+            lock.unlink()  # while still held: a writer that opened it meanwhile sees it replaced
+        os.close(fd)
 
 
 def write_atomic(path: str | Path, data: bytes | str) -> Path:
