@@ -16,7 +16,8 @@ from typing import Any, Literal, Optional
 from pydantic import ConfigDict, Field, ValidationError, field_validator
 
 from ..core.errors import SpecError, did_you_mean
-from ..core.validation import StrictModel
+from ..core.units import ANGLE, LENGTH, MASS, TIME, UnitError, in_unit
+from ..core.validation import StrictModel, quantity
 
 __all__ = [
     "TASK_OPTIONS",
@@ -25,8 +26,16 @@ __all__ = [
     "check_task_options",
     "task_options",
     "MAX_SUPPORT",
+    "drop_m",
 ]
 
+
+#: an option's value: a bare number in the unit its description names, or a quantity with a unit
+#: ("10 mm", "5 deg", "1.5 kg", "500 ms"; :func:`neurodsl.core.units.in_unit`)
+Meters = quantity(LENGTH, "a length", "m", "10 mm")
+Degrees = quantity(ANGLE, "an angle", "deg", "5 deg")
+Kilograms = quantity(MASS, "a mass", "kg", "1.5 kg")
+Seconds = quantity(TIME, "a time", "s", "500 ms")
 
 #: the most of the body weight a harness may carry (a cat that carries nothing does not walk)
 MAX_SUPPORT = 0.9
@@ -37,7 +46,7 @@ class _Options(StrictModel):
 
 
 class Suspended(_Options):
-    height: float = Field(0.55, gt=0.1, le=2.0, description="torso height above the ground (m)")
+    height: Meters = Field(0.55, gt=0.1, le=2.0, description="torso height above the ground (m)")
 
 
 class _Ground(_Options):
@@ -58,39 +67,39 @@ class Flat(_Ground):
 
 
 class Slope(_Ground):
-    angle: float = Field(5.0, ge=-30.0, le=30.0, description="ramp angle (deg; + uphill)")
-    start: float = Field(0.5, ge=0.0, le=50.0, description="where the ramp starts, ahead of the torso (m)")
-    length: float = Field(10.0, gt=0.0, le=100.0, description="ramp length along its surface (m)")
+    angle: Degrees = Field(5.0, ge=-30.0, le=30.0, description="ramp angle (deg; + uphill)")
+    start: Meters = Field(0.5, ge=0.0, le=50.0, description="where the ramp starts, ahead of the torso (m)")
+    length: Meters = Field(10.0, gt=0.0, le=100.0, description="ramp length along its surface (m)")
 
 
 class Step(_Ground):
-    height: float = Field(0.03, gt=0.0, le=0.3, description="step height (m)")
-    width: float = Field(0.5, gt=0.0, le=5.0, description="across the path (m)")
-    depth: float = Field(0.6, gt=0.0, le=50.0, description="along the path (m)")
-    start: float = Field(0.5, ge=0.0, le=50.0, description="its near edge, ahead of the torso origin (m)")
+    height: Meters = Field(0.03, gt=0.0, le=0.3, description="step height (m)")
+    width: Meters = Field(0.5, gt=0.0, le=5.0, description="across the path (m)")
+    depth: Meters = Field(0.6, gt=0.0, le=50.0, description="along the path (m)")
+    start: Meters = Field(0.5, ge=0.0, le=50.0, description="its near edge, ahead of the torso origin (m)")
 
 
 class LateralStep(_Ground):
-    height: float = Field(0.01, gt=0.0, le=0.1, description="strip height (m)")
-    start: float = Field(1.5, ge=0.0, le=50.0, description="where the strip starts (m)")
-    length: float = Field(20.0, gt=0.0, le=500.0, description="strip length (m)")
+    height: Meters = Field(0.01, gt=0.0, le=0.1, description="strip height (m)")
+    start: Meters = Field(1.5, ge=0.0, le=50.0, description="where the strip starts (m)")
+    length: Meters = Field(20.0, gt=0.0, le=500.0, description="strip length (m)")
     side: Literal["left", "right"] = Field("left", description="the side of the body the strip is under")
-    inner: float = Field(
+    inner: Meters = Field(
         0.0, ge=-0.3, le=0.3, description="y of the strip's inner edge, towards the other side (m)"
     )
-    width: float = Field(0.5, gt=0.0, le=2.0, description="strip width (m)")
+    width: Meters = Field(0.5, gt=0.0, le=2.0, description="strip width (m)")
 
 
 class Pendulum(_Ground):
-    mass: float = Field(1.0, gt=0.0, le=20.0, description="bob mass (kg)")
+    mass: Kilograms = Field(1.0, gt=0.0, le=20.0, description="bob mass (kg)")
     side: Literal["front", "right"] = Field("front", description="where the bob hits the cat")
-    release_time: float = Field(1.0, ge=0.0, le=600.0, description="when the bob is let go (s)")
+    release_time: Seconds = Field(1.0, ge=0.0, le=600.0, description="when the bob is let go (s)")
     at: Optional[list[float]] = Field(
         None,
         description="[x, y, z] of the bob's lowest point (m; default: just in front "
         "of the head / right of the trunk of the standing cat)",
     )
-    radius: float = Field(0.04, gt=0.005, le=0.2, description="bob radius (m)")
+    radius: Meters = Field(0.04, gt=0.005, le=0.2, description="bob radius (m)")
 
     @field_validator("at", mode="before")
     @classmethod
@@ -126,6 +135,44 @@ TASK_DEFAULTS: dict[str, dict[str, Any]] = {
 COMMON_OPTIONS = ("drop", "posture")
 
 
+def drop_m(drop) -> float:
+    """The common option ``drop`` in m (a bare number, or a length such as '10 mm')."""
+    return in_unit(drop, "m", "drop")
+
+
+def _common_errors(options: dict) -> list[tuple[str, str | None]]:
+    """The options every task takes: ``drop`` (0 to 0.3 m) and ``posture`` (joint -> angle, rad)."""
+    out = []
+    drop = options.get("drop")
+    try:
+        ok = drop is None or (not isinstance(drop, bool) and 0 <= drop_m(drop) <= 0.3)
+    except (UnitError, TypeError):
+        ok = False
+    if not ok:
+        out.append(
+            (f"'drop' is how far above its standing height the cat starts, 0 to 0.3 m, not {drop!r}", "drop")
+        )
+    posture = options.get("posture")
+    if posture is not None and not (
+        isinstance(posture, dict)
+        and all(
+            isinstance(k, str)
+            and isinstance(v, (int, float))
+            and not isinstance(v, bool)
+            and abs(v) <= math.pi
+            for k, v in posture.items()
+        )
+    ):
+        out.append(
+            (
+                "'posture' is a mapping of joint names to angles in rad (at most pi), such as "
+                f'{{"LH.hip": 0.1}}, not {posture!r}',
+                "posture",
+            )
+        )
+    return out
+
+
 def _errors(name: str, options: dict) -> list[tuple[str, str | None]]:
     if name not in TASK_OPTIONS:
         return [
@@ -139,13 +186,7 @@ def _errors(name: str, options: dict) -> list[tuple[str, str | None]]:
     model = TASK_OPTIONS[name]
     out = []
     own = {k: v for k, v in options.items() if k not in COMMON_OPTIONS}
-    drop = options.get("drop")
-    if drop is not None and (
-        isinstance(drop, bool) or not isinstance(drop, (int, float)) or not 0 <= drop <= 0.3
-    ):
-        out.append(
-            (f"'drop' is how far above its standing height the cat starts, 0 to 0.3 m, not {drop!r}", "drop")
-        )
+    out += _common_errors(options)
     try:
         model(**own)
     except ValidationError as e:

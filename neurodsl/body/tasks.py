@@ -44,7 +44,7 @@ from .builder import WORLD_CONAFFINITY, WORLD_CONTYPE, build_mjcf
 from .core import CatCore
 from .spec import BodySpec, load_body
 from .support import apply_support
-from .task_options import TASK_DEFAULTS, task_options
+from .task_options import TASK_DEFAULTS, drop_m, task_options
 
 __all__ = [
     "TASKS",
@@ -164,11 +164,11 @@ class CatTask(composer.Task):
         control_timestep: float | None = None,
         **params,
     ):
-        params = task_options(kind, {**params, "drop": drop})  # checked: names, types, ranges
+        params = task_options(kind, {**params, "drop": drop, "posture": posture})  # names, types, ranges
         self.kind = kind
         self.params = params
         self.spec = body if isinstance(body, BodySpec) else load_body(body)
-        self.drop = float(drop)
+        self.drop = drop_m(drop)
         self.posture = dict(posture or {})
         self._arena = CatArena(physics=self.spec.physics)
         self._cat = CatEntity(self.spec)

@@ -16,18 +16,26 @@ import typer
 
 from ..core.errors import SpecError
 from ..core.integrators import MAX_DURATION_S  # the longest run a command accepts
+from ..core.units import UnitError, in_unit
 
 __all__ = [
     "parse_key_values",
     "parse_sets",
     "parse_opts",
     "echo_json",
+    "quantity",
+    "seed",
+    "workers",
     "seconds",
     "milliseconds",
     "count",
     "nonnegative",
     "MAX_DURATION_S",
+    "MAX_NEURAL_NOISE_MV",
 ]
+
+#: the largest membrane-potential perturbation (std, mV): the whole range a membrane spans
+MAX_NEURAL_NOISE_MV = 100.0
 
 
 def echo_json(obj) -> None:
@@ -90,17 +98,20 @@ def parse_opts(opts: Optional[List[str]]) -> dict:
     return parse_key_values(opts, "--opt")
 
 
-def _quantity(text, option: str, dim, scale: float, unit: str) -> float:
-    """A command-line number in ``unit`` (bare) or with its own unit ("2 s", "500 ms")."""
-    from ..core.units import UnitError, parse_quantity
-
+def quantity(text, option: str, unit: str) -> float | None:
+    """A command-line number in ``unit`` (the unit its help names) — bare (``2``) or with a unit of
+    its own (``"2 s"``, ``"500 ms"``, ``"5 deg"``): :func:`neurodsl.core.units.in_unit`, the one
+    parser of every option and spec field; finite."""
     if text is None:
         return None
     try:
-        q = parse_quantity(str(text).strip())
-        value = q.value if q.dim is None else q.to(dim, option) * scale
+        value = in_unit(str(text).strip(), unit, option)
     except UnitError as e:
-        raise SpecError(f"{option}: {e}") from None
+        if "dimension" in str(e) or "unit '" in str(e):  # a unit of another kind, or a misspelt one
+            raise SpecError(str(e) if str(e).startswith(option) else f"{option}: {e}") from None
+        raise SpecError(
+            f"{option}: expected a number in {unit} or with a unit (such as '2 {unit}'), got '{text}'"
+        ) from None
     if not math.isfinite(value):
         raise SpecError(f"{option}: must be a finite number, got '{text}'")
     return value
@@ -110,9 +121,7 @@ def seconds(
     text, option: str = "--duration", maximum: float = MAX_DURATION_S, allow_zero: bool = False
 ) -> float | None:
     """A positive time in seconds: ``10``, ``"2 s"``, ``"500 ms"``, at most ``maximum``."""
-    from ..core.units import TIME
-
-    v = _quantity(text, option, TIME, 1e-3, "s")
+    v = quantity(text, option, "s")
     if v is None:
         return None
     if v < 0 or (v == 0 and not allow_zero):
@@ -124,25 +133,55 @@ def seconds(
 
 def milliseconds(text, option: str) -> float | None:
     """A positive time in ms: ``0.5``, ``"0.5 ms"``, ``"1e-4 s"``."""
-    from ..core.units import TIME
-
-    v = _quantity(text, option, TIME, 1.0, "ms")
+    v = quantity(text, option, "ms")
     if v is not None and v <= 0:
         raise SpecError(f"{option}: must be > 0 ms, got '{text}'")
     return v
 
 
-def count(value, option: str, minimum: int = 1) -> int | None:
-    """A whole number ≥ ``minimum``."""
+def count(value, option: str, minimum: int = 1, maximum: int | None = None) -> int | None:
+    """A whole number from ``minimum`` to ``maximum``."""
     if value is None:
         return None
-    if value < minimum:
-        raise SpecError(f"{option}: must be ≥ {minimum}, got {value}")
+    if value < minimum or (maximum is not None and value > maximum):
+        bound = f"{minimum} to {maximum:,}" if maximum is not None else f"≥ {minimum}"
+        raise SpecError(f"{option}: must be {bound}, got {value}")
     return int(value)
 
 
-def nonnegative(value, option: str, unit: str = "") -> float:
-    """A finite number ≥ 0 (a noise amplitude, say)."""
-    if value is None or not math.isfinite(value) or value < 0:
-        raise SpecError(f"{option}: must be a finite number ≥ 0{' ' + unit if unit else ''}, got {value}")
-    return float(value)
+#: the most worker processes a command starts
+MAX_WORKERS = 1024
+#: seeds are what numpy's SeedSequence takes: whole numbers from 0 to 2^63 - 1
+MAX_SEED = 2**63 - 1
+
+
+def seed(value, option: str = "--seed") -> int | None:
+    """A random seed (a whole number ≥ 0)."""
+    return count(value, option, 0, MAX_SEED)
+
+
+def workers(value, option: str = "--workers") -> int | None:
+    """A number of worker processes (1 to :data:`MAX_WORKERS`)."""
+    return count(value, option, 1, MAX_WORKERS)
+
+
+def nonnegative(text, option: str, unit: str = "", maximum: float | None = None) -> float:
+    """A finite number ≥ 0 in ``unit`` (a noise amplitude, say; at most ``maximum``)."""
+    v = quantity(text, option, unit) if unit else _plain_number(text, option)
+    if v is None or v < 0 or (maximum is not None and v > maximum):
+        rng = f"0 to {maximum:g}" if maximum is not None else "≥ 0"
+        raise SpecError(f"{option}: must be a finite number {rng}{' ' + unit if unit else ''}, got {text}")
+    return float(v)
+
+
+def _plain_number(text, option: str) -> float | None:
+    """A dimensionless command-line number (finite)."""
+    if text is None:
+        return None
+    try:
+        v = float(text)
+    except (TypeError, ValueError):
+        raise SpecError(f"{option}: '{text}' is not a number") from None
+    if not math.isfinite(v):
+        raise SpecError(f"{option}: must be a finite number, got '{text}'")
+    return v

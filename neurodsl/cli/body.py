@@ -16,9 +16,15 @@ from typing import List, Optional
 import typer
 
 from ..body.spec import LEGS
+from ..core.errors import SpecError
 from ..core.paths import find_input
+from .args import count, nonnegative, seconds
+from .args import seed as seed_arg
 
 __all__ = ["register", "body_summary"]
+
+#: the longest video ``render`` films (simulated seconds)
+MAX_VIDEO_S = 600.0
 
 
 def body_summary(spec) -> dict:
@@ -129,23 +135,41 @@ def _parse_params(items: list[str]) -> dict:
 
 
 def _excitation_arg(text: str):
-    """A number, 'random', or a per-step excitation array from .npy / .csv (played back)."""
+    """A number from 0 to 1, 'random', or a per-step excitation array from .npy / .csv (played back;
+    a regular file of at most 256 MB, numbers from 0 to 1)."""
     if text == "random":
         return text
     try:
-        return float(text)
+        v = float(text)
     except ValueError:
         pass
+    else:
+        if not 0.0 <= v <= 1.0:
+            raise SpecError(f"--excitation: a constant excitation is from 0 to 1, got {text}")
+        return v
+    import io
+
     import numpy as np
 
-    from ..core.errors import SpecError
+    from ..core.files import read_regular
 
     p = Path(text)
     if not p.exists():
         raise SpecError(f"--excitation: not a number, 'random' or an existing file: {text}")
-    arr = np.load(p) if p.suffix == ".npy" else np.loadtxt(p, delimiter=",", ndmin=2)
+    raw = read_regular(p, 256 * 1024 * 1024, "an excitation file")
+    try:
+        arr = (
+            np.load(io.BytesIO(raw), allow_pickle=False)
+            if p.suffix == ".npy"
+            else np.loadtxt(io.StringIO(raw.decode("utf-8")), delimiter=",", ndmin=2)
+        )
+        arr = np.asarray(arr, float)
+    except (ValueError, UnicodeDecodeError, OSError, TypeError) as e:
+        raise SpecError(f"{p}: not an excitation array ({type(e).__name__}: {e})") from None
     if arr.ndim != 2 or arr.shape[1] != 24:
         raise SpecError(f"{p}: excitation array must have shape (steps, 24), not {arr.shape}")
+    if not (np.all(np.isfinite(arr)) and np.all((arr >= 0) & (arr <= 1))):
+        raise SpecError(f"{p}: excitations must be numbers from 0 to 1")
 
     def play(t, _sensors, arr=arr):
         return arr[min(int(round(t / 1e-3)), len(arr) - 1)]
@@ -175,8 +199,9 @@ def body_cmd(
             root = make_task(task, spec, **_parse_params(param)).root_entity.mjcf_model
         else:
             root = build_mjcf(spec, free=True)
-        out_dir = mjcf_out.parent if str(mjcf_out.parent) else Path(".")
-        out_dir.mkdir(parents=True, exist_ok=True)
+        from ..core.outputs import ensure_dir
+
+        out_dir = ensure_dir(mjcf_out.parent if str(mjcf_out.parent) else Path("."))
         mjcf.export_with_assets(root, str(out_dir), out_file_name=mjcf_out.name)
         typer.echo(f"wrote {mjcf_out}")
         return
@@ -194,7 +219,7 @@ def render_cmd(
         "spec driven open loop (default bodies/cat.yaml)",
     ),
     task: str = typer.Option("flat", help="suspended|flat|slope|step|lateral_step|pendulum"),
-    duration: float = typer.Option(2.0, help="simulated seconds"),
+    duration: str = typer.Option("2", help="simulated time: seconds, or with a unit"),
     out: Path = typer.Option(Path("cat.mp4"), help=".mp4, .gif or .png"),
     excitation: str = typer.Option(
         "0.2",
@@ -203,9 +228,9 @@ def render_cmd(
         "(the last row is held)",
     ),
     param: List[str] = typer.Option([], "--param", "-p", help="task parameter KEY=VALUE"),
-    fps: float = typer.Option(30.0),
-    width: int = typer.Option(640),
-    height: int = typer.Option(360),
+    fps: float = typer.Option(30.0, help="frames per second of the video (1 to 240)"),
+    width: int = typer.Option(640, help="pixels (16 to 4096)"),
+    height: int = typer.Option(360, help="pixels (16 to 4096)"),
     camera: str = typer.Option("cat/track"),
     seed: int = typer.Option(0),
 ):
@@ -215,6 +240,12 @@ def render_cmd(
     from ..body.render import render_run
     from ..body.spec import load_body
 
+    duration = seconds(duration, "--duration", maximum=MAX_VIDEO_S)
+    if not 1 <= nonnegative(fps, "--fps") <= 240:
+        raise SpecError(f"--fps: must be 1 to 240 frames per second, got {fps:g}")
+    width, height = count(width, "--width", 16, 4096), count(height, "--height", 16, 4096)
+    if out.suffix.lower() not in (".mp4", ".gif", ".png"):
+        raise SpecError(f"--out {out}: use a .mp4, .gif or .png file name")
     if bodyspec is not None and bodyspec.is_dir():
         p = replay_run(bodyspec, out, camera=camera)
         typer.echo(f"wrote {p} (replayed {bodyspec}, the same trajectory as its traces)")
@@ -227,7 +258,7 @@ def render_cmd(
         task=task,
         duration=duration,
         excitation=ex,
-        seed=seed,
+        seed=seed_arg(seed),
         fps=fps,
         width=width,
         height=height,

@@ -17,9 +17,13 @@ import typer
 
 from ..core.errors import SpecError
 from ..core.paths import find_input
-from .args import parse_sets
+from .args import count, parse_sets, seconds
+from .args import workers as workers_arg
 
 __all__ = ["register"]
+
+#: the largest --tune-budget (GA evaluations per topology): a study's whole budget is 8,000
+MAX_TUNE_BUDGET = 1_000_000
 
 
 def register(app: typer.Typer) -> None:
@@ -29,12 +33,16 @@ def register(app: typer.Typer) -> None:
         task: str = typer.Option(
             "suspended", "--task", "-t", help="suspended or flat (the limb always has its ground moment)"
         ),
-        duration: float = typer.Option(10.0, "--duration", "-d", help="simulated seconds per spec"),
+        duration: str = typer.Option(
+            "10", "--duration", "-d", help="simulated time per spec: seconds, or with a unit"
+        ),
         tune_budget: int = typer.Option(
             0, "--tune-budget", help="GA evaluations per topology before comparing (0: none)"
         ),
         out: Path = typer.Option(None, "--out", "-o", help="directory for the tables and figures"),
-        transient: float = typer.Option(2.0, "--transient", help="seconds ignored by the metrics"),
+        transient: str = typer.Option(
+            "2", "--transient", help="time ignored by the metrics: seconds, or with a unit"
+        ),
         workers: int = typer.Option(1, "--workers", "-j", help="worker processes for the tuning"),
         figures: bool = typer.Option(True, help="write the figures"),
         set_: List[str] = typer.Option(
@@ -64,6 +72,14 @@ def register(app: typer.Typer) -> None:
         if not specs or out is None:
             raise SpecError("compare: give network specs and --out (or --study FILE --out DIR)")
 
+        duration, transient = seconds(duration), seconds(transient, "--transient", allow_zero=True)
+        if transient >= duration:
+            raise SpecError(
+                f"--transient: {transient:g} s is not shorter than --duration ({duration:g} s): nothing "
+                "would be left to compare"
+            )
+        tune_budget = count(tune_budget, "--tune-budget", 0, MAX_TUNE_BUDGET)
+        workers = workers_arg(workers)
         values = parse_sets(set_, variables_file)
         specs = [find_input(p, "network") for p in specs]
         res = compare(
@@ -89,6 +105,7 @@ def _study(study: Path, out: Path | None, workers: int, resume: bool, figures: b
 
     if out is None:
         raise SpecError("compare --study: give --out DIR")
+    workers = workers_arg(workers)
     st = load_study(find_input(study, "study"))
     typer.echo(f"study {st.spec.name}: {st.describe()}", err=True)
     if progress and sys.stderr.isatty():
@@ -108,9 +125,8 @@ def _study(study: Path, out: Path | None, workers: int, resume: bool, figures: b
 
 
 def _study_page(d: Path, page: Path | None) -> None:
-    import json
-
     from ..compare.study import STUDY_FILE, update_page
+    from ..core.files import MAX_PAGE_BYTES, read_json_record, read_text_regular
     from ..core.outputs import write_atomic
 
     if page is None:
@@ -118,9 +134,11 @@ def _study_page(d: Path, page: Path | None) -> None:
     f = d / STUDY_FILE
     if not f.is_file():
         raise SpecError(f"{d}: no {STUDY_FILE} (run 'neurodsl compare --study FILE --out {d}' first)")
+    record = read_json_record(f, "a study record")
+    text = read_text_regular(page, MAX_PAGE_BYTES, "a docs page")
     try:
-        text = update_page(page.read_text(encoding="utf-8"), json.loads(f.read_text(encoding="utf-8")))
-    except ValueError as e:
+        text = update_page(text, record)
+    except (ValueError, KeyError, TypeError) as e:
         raise SpecError(f"{page}: {e}") from None
     write_atomic(page, text)
     typer.echo(f"updated {page} from {f}")

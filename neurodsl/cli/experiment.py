@@ -14,7 +14,7 @@ from typing import List, Optional
 import typer
 
 from ..core.errors import SpecError, did_you_mean
-from .args import count
+from .args import workers as workers_arg
 
 __all__ = ["register", "shipped", "resolve"]
 
@@ -81,7 +81,7 @@ def register(app: typer.Typer) -> None:
             res = run_experiment(
                 ex,
                 out,
-                workers=count(workers, "--workers"),
+                workers=workers_arg(workers),
                 scheduler=scheduler,
                 resume=resume,
                 figures=figures,

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import contextlib
+import math
 import sys
 from pathlib import Path
 from typing import List, Optional
@@ -15,6 +16,7 @@ from ..core import integrators
 from ..core.errors import SpecError
 from ..core.paths import find_input
 from .args import (
+    MAX_NEURAL_NOISE_MV,
     count,
     echo_json,
     milliseconds,
@@ -23,6 +25,7 @@ from .args import (
     parse_sets,
     seconds,
 )
+from .args import seed as seed_arg
 from .loop_text import print_loop_summary
 
 __all__ = ["register"]
@@ -64,7 +67,7 @@ def simulate(
                 method=method,
                 substeps=count(substeps, "--substeps"),
                 variables=variables or None,
-                seed=seed,
+                seed=seed_arg(seed),
             )
         except KeyError as e:
             raise SpecError(str(e.args[0])) from None
@@ -98,12 +101,14 @@ def run(
     ramp: Optional[List[str]] = typer.Option(
         None,
         "--ramp",
-        help="a variable ramped during the run: NAME:START:RATE:TO (d:2s:0.083:2.6) or "
-        "NAME:START:END:TO (d:2s:8s:2.4); repeatable",
+        help="a variable ramped during the run: NAME:START:END:TO, times in seconds or with a unit "
+        "(d:2:8:2.4, d:2s:8s:2.4), or NAME:START:RATE/s:TO (d:2:0.083/s:2.6); repeatable",
     ),
     seed: int = typer.Option(0, help="seed for perturbations"),
-    noise: float = typer.Option(0.0, help="std of initial joint-angle perturbation (rad)"),
-    neural_noise: float = typer.Option(0.0, help="std of initial membrane-potential perturbation (mV)"),
+    noise: str = typer.Option("0", help="std of initial joint-angle perturbation: rad, or with a unit"),
+    neural_noise: str = typer.Option(
+        "0", help="std of initial membrane-potential perturbation: mV, or with a unit"
+    ),
     record_every: int = typer.Option(1, help="record every N physics steps"),
     video: Path = typer.Option(
         None, help="also write a video of the run (.mp4 or .gif; headless, MUJOCO_GL=egl)"
@@ -126,10 +131,10 @@ def run(
     task = task.replace("-", "_")
     duration = seconds(duration)
     video_duration = seconds(video_duration, "--video-duration")
-    record_every = count(record_every, "--record-every")
+    record_every, seed = count(record_every, "--record-every"), seed_arg(seed)
     noise, neural_noise = (
-        nonnegative(noise, "--noise", "rad"),
-        nonnegative(neural_noise, "--neural-noise", "mV"),
+        nonnegative(noise, "--noise", "rad", maximum=math.pi),
+        nonnegative(neural_noise, "--neural-noise", "mV", maximum=MAX_NEURAL_NOISE_MV),
     )
     if video is not None and video.suffix.lower() not in (".mp4", ".gif"):
         raise SpecError(f"--video {video}: use a .mp4 or .gif file name")
@@ -219,10 +224,14 @@ def _video(loop, video, camera: str, video_duration):
         rec.close()
 
 
-def plot(run_dir: Path, window: float = typer.Option(None, help="plot only the last WINDOW seconds")) -> None:
+def plot(
+    run_dir: Path,
+    window: str = typer.Option(None, help="plot only the last WINDOW: seconds, or with a unit"),
+) -> None:
     """Draw the figures of a run directory (activity traces; more for closed-loop and tuning runs)."""
     from ..plots.tuning import is_tuning_dir, plot_tuning
 
+    window = seconds(window, "--window")
     if is_tuning_dir(run_dir):
         for p in plot_tuning(run_dir):
             typer.echo(f"wrote {p}")

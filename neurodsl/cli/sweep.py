@@ -21,7 +21,8 @@ from ..analysis.rhythm import MIN_AMPLITUDE
 from ..core import integrators
 from ..core.errors import SpecError, did_you_mean
 from ..core.paths import find_input
-from .args import count, echo_json, milliseconds, nonnegative, parse_sets, seconds
+from .args import MAX_NEURAL_NOISE_MV, count, echo_json, milliseconds, nonnegative, parse_sets, seconds
+from .args import seed as seed_arg
 
 __all__ = ["register", "parse_values"]
 
@@ -133,10 +134,10 @@ def sweep(
         None, "--set", help="hold another variable at a value: NAME=VALUE"
     ),
     variables_file: Path = typer.Option(None, "--variables", help="variable file for the other variables"),
-    neural_noise: float = typer.Option(
-        0.0,
-        help="std (mV) of a perturbation of the membrane potentials "
-        "at the start of each value (breaks exact symmetries)",
+    neural_noise: str = typer.Option(
+        "0",
+        help="std of a perturbation of the membrane potentials at the start of each value "
+        "(breaks exact symmetries): mV, or with a unit",
     ),
     seed: int = typer.Option(0, help="seed of the --neural-noise perturbations"),
     out: Path = typer.Option(None, "--out", "-o", help="write sweep.json, sweep.png and each value's traces"),
@@ -165,7 +166,8 @@ def sweep(
     )
     vals = checked[0]
     cn, fixed = _compile(net, variable, set_, variables_file)
-    neural_noise = nonnegative(neural_noise, "--neural-noise", "mV")
+    neural_noise = nonnegative(neural_noise, "--neural-noise", "mV", maximum=MAX_NEURAL_NOISE_MV)
+    seed = seed_arg(seed)
     run_kw, row_kw, about = _settings(checked, fixed, carry_state, method, substeps, neural_noise, seed)
     rows = _run(
         cn, spec, variable, vals, run_kw, row_kw, out, traces, progress and sys.stderr.isatty(), about

@@ -16,7 +16,10 @@ from typing import Optional
 import typer
 
 from ..core.paths import find_input
+from ..tune.checkpoint import MAX_GENERATIONS
 from .args import count
+from .args import seed as seed_arg
+from .args import workers as workers_arg
 
 __all__ = ["register"]
 
@@ -66,7 +69,8 @@ def register(app: typer.Typer) -> None:
             _describe(tunespec)
             return
         show = progress and sys.stderr.isatty()
-        generations, workers = count(generations, "--generations"), count(workers, "--workers")
+        generations = count(generations, "--generations", 1, MAX_GENERATIONS)
+        workers, seed = workers_arg(workers), seed_arg(seed)
         if resume is not None:
             if tunespec is not None:
                 raise SpecError("give either a tuning spec (with --out) or --resume DIR, not both")

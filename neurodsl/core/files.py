@@ -12,15 +12,28 @@ naming the path, never quoting the file.
 
 from __future__ import annotations
 
+import json
 import os
 import stat
 from pathlib import Path
 
 from .errors import Diagnostic, SpecError
 
-__all__ = ["read_regular", "check_regular", "read_text_regular", "MB"]
+__all__ = [
+    "read_regular",
+    "check_regular",
+    "read_text_regular",
+    "read_json_record",
+    "MB",
+    "MAX_RECORD_BYTES",
+    "MAX_PAGE_BYTES",
+]
 
 MB = 1024 * 1024
+#: the largest JSON record read (run.json, results.json, study.json, history.json)
+MAX_RECORD_BYTES = 256 * MB
+#: the largest docs page a command rewrites
+MAX_PAGE_BYTES = 8 * MB
 _CHUNK = 1 << 20
 
 
@@ -105,3 +118,13 @@ def read_text_regular(path: str | Path, limit: int, what: str = "a file neurodsl
                 col,
             )
         ) from None
+
+
+def read_json_record(path: str | Path, what: str = "a JSON record", limit: int = MAX_RECORD_BYTES):
+    """The JSON of a record neurodsl wrote (a regular file, at most ``limit``); a :class:`SpecError`
+    naming the file if it is not JSON."""
+    text = read_text_regular(path, limit, what)
+    try:
+        return json.loads(text)
+    except (ValueError, RecursionError) as e:
+        raise SpecError(Diagnostic(f"not {what}: not JSON ({e})", str(path))) from None

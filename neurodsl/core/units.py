@@ -41,6 +41,7 @@ __all__ = [
     "dim_name",
     "MAX_MAGNITUDE",
     "magnitude_problem",
+    "in_unit",
 ]
 
 #: the largest magnitude a number of a network may have in the canonical units (ms, mV, pF, nS,
@@ -276,3 +277,15 @@ def looks_like_quantity(x: object) -> bool:
         except UnitError:
             return False
     return False
+
+
+def in_unit(x: object, unit: str, what: str = "value") -> float:
+    """``x`` as a number of ``unit``: a bare number (``2``, ``"2"``) is in ``unit`` already, a
+    quantity (``"2 s"``, ``"500 ms"``, ``"5 deg"``, ``"10 mm"``) is converted to it — the one way
+    every option and spec field that names a unit reads its values.  A :class:`UnitError` for text
+    that is not a number with an optional unit, or a unit of another dimension."""
+    q = parse_quantity(x)
+    if q.dim is None:
+        return q.value
+    scale, dim = parse_unit(unit)
+    return q.to(dim, what) / scale

@@ -20,7 +20,7 @@ from pydantic import (
 )
 
 from .errors import Diagnostic, SpecError, did_you_mean
-from .units import Dim, UnitError, parse_quantity
+from .units import Dim, UnitError, dim_name, in_unit, parse_quantity, parse_unit
 from .yamlio import Document
 
 __all__ = ["validate_document", "pydantic_diagnostics", "StrictModel", "quantity", "not_declared"]
@@ -34,26 +34,21 @@ class StrictModel(BaseModel):
     file_kind: ClassVar[str] = "a neurodsl file of this kind"
 
 
-def quantity(dim: Dim, what: str, scale: float = 1.0, unit: str = "", example: str = ""):
-    """A float field that takes a bare number (in the field's documented ``unit``) or a quantity
-    string such as ``"0.5 s"``, converted to canonical units and then multiplied by ``scale``
-    (e.g. 1e-3: canonical ms → s).  Booleans and non-finite values are refused.  Its JSON Schema
-    says "a number or a string", so editors accept the unit strings the loader accepts."""
+def quantity(dim: Dim, what: str, unit: str = "", example: str = ""):
+    """A float field that takes a bare number (in the field's ``unit``) or a quantity string such
+    as ``"0.5 s"``, converted to ``unit`` (:func:`neurodsl.core.units.in_unit`, the parser every
+    option shares; no ``unit``: canonical units).  Booleans and non-finite values are refused.  Its
+    JSON Schema says "a number or a string", so editors accept the unit strings the loader accepts."""
+    if unit and parse_unit(unit)[1] != dim:
+        raise ValueError(f"unit '{unit}' is not a {dim_name(dim)}")  # pragma: no cover - a typo here
 
     def conv(x):
         if x is None:
             return x
         try:
-            q = parse_quantity(x)
+            v = in_unit(x, unit, what) if unit else parse_quantity(x).to(dim, what)
         except UnitError as e:
             raise ValueError(str(e)) from None
-        if q.dim is None:
-            v = q.value
-        else:
-            try:
-                v = q.to(dim, what) * scale
-            except UnitError as e:
-                raise ValueError(str(e)) from None
         if not math.isfinite(v):
             raise ValueError(f"{what} must be finite, got {x!r}")
         return v

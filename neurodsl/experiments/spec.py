@@ -55,11 +55,11 @@ __all__ = [
     "shipped_experiments",
 ]
 
-Seconds = quantity(TIME, "a time", 1e-3, "s", "8 s")
-Speed = quantity(LENGTH / TIME, "a speed", 1e3, "m/s", "0.1 m/s")
-Angle = quantity(ANGLE, "an angle", 1.0, "rad", "0.02 rad")
-MilliVolt = quantity(VOLTAGE, "a voltage", 1.0, "mV", "1 mV")
-Fraction = quantity(DIMENSIONLESS, "a fraction", 1.0, "", "0.02")
+Seconds = quantity(TIME, "a time", "s", "8 s")
+Speed = quantity(LENGTH / TIME, "a speed", "m/s", "0.1 m/s")
+Angle = quantity(ANGLE, "an angle", "rad", "0.02 rad")
+MilliVolt = quantity(VOLTAGE, "a voltage", "mV", "1 mV")
+Fraction = quantity(DIMENSIONLESS, "a fraction", "", "0.02")
 Scalar = Union[StrictInt, StrictFloat, str]
 
 #: tasks whose perturbation is aimed at a phase of the gait cycle (``repeat.phases``)

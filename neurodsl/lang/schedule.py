@@ -25,12 +25,12 @@ import numpy as np
 from pydantic import Field, ValidationError, model_validator
 
 from ..core.errors import SpecError, did_you_mean
-from ..core.units import TIME
+from ..core.units import TIME, magnitude_problem
 from ..core.validation import StrictModel, quantity
 
 __all__ = ["RampSpec", "StepSpec", "ScheduleSpec", "Schedule", "make_schedules", "parse_ramp_option"]
 
-Seconds = quantity(TIME, "a time", 1e-3, "s", "2 s")
+Seconds = quantity(TIME, "a time", "s", "2 s")
 
 
 def _rate(x):
@@ -66,8 +66,8 @@ class RampSpec(StrictModel):
             self.rate = _rate(self.rate)
         if self.end is not None and self.end <= self.start:
             raise ValueError("ramp 'end' must come after 'start'")
-        if not math.isfinite(self.to):
-            raise ValueError("ramp 'to' must be finite")
+        if magnitude_problem(self.to):
+            raise ValueError(f"ramp 'to': {magnitude_problem(self.to)}")
         return self
 
 
@@ -77,8 +77,8 @@ class StepSpec(StrictModel):
 
     @model_validator(mode="after")
     def _finite(self):
-        if not math.isfinite(self.value):
-            raise ValueError("a step's value must be finite")
+        if magnitude_problem(self.value):
+            raise ValueError(f"a step's value: {magnitude_problem(self.value)}")
         return self
 
 
@@ -101,8 +101,10 @@ class ScheduleSpec(StrictModel):
             raise ValueError("steps must be in increasing order of 'at'")
         if self.points is not None:
             ts = [t for t, _ in self.points]
-            if any(b < a for a, b in zip(ts, ts[1:])) or not all(math.isfinite(v) for _, v in self.points):
-                raise ValueError("points must be [time, finite value] pairs in time order")
+            if any(b < a for a, b in zip(ts, ts[1:])) or any(magnitude_problem(v) for _, v in self.points):
+                raise ValueError(
+                    "points must be [time, finite value] pairs in time order (values at most 1e9)"
+                )
         return self
 
 
@@ -169,21 +171,22 @@ def make_schedules(specs: dict[str, ScheduleSpec], values: dict[str, float]) -> 
 
 
 def parse_ramp_option(text: str) -> tuple[str, ScheduleSpec]:
-    """``--ramp NAME:START:RATE:TO`` (``d:2s:0.083:2.6``) or ``NAME:START:END:TO`` with an ``s``
-    on END (``d:2s:8s:2.4``) → (name, schedule)."""
+    """``--ramp NAME:START:END:TO`` → (name, schedule): from START to END (times: seconds, or with
+    a unit — ``d:2:8:2.4`` and ``d:2s:8s:2.4`` are the same ramp) the variable goes linearly to TO,
+    then holds it.  A rate in place of END says so by its unit: ``d:2s:0.083/s:2.6``."""
     parts = [p.strip() for p in text.split(":")]
     if len(parts) != 4 or not parts[0]:
         raise SpecError(
-            f"--ramp expects NAME:START:RATE:TO (e.g. d:2s:0.083:2.6) or NAME:START:END:TO "
-            f"(e.g. d:2s:8s:2.4), got '{text}'"
+            f"--ramp expects NAME:START:END:TO (e.g. d:2:8:2.4, times in seconds or with a unit) or "
+            f"NAME:START:RATE/s:TO (e.g. d:2:0.083/s:2.6), got '{text}'"
         )
     name, start, third, to = parts
     try:
         ramp = {"start": start, "to": float(to)}
-        if third.endswith("s") and not third.endswith("/s"):
-            ramp["end"] = third
-        else:
+        if third.replace(" ", "").endswith("/s"):
             ramp["rate"] = third
+        else:
+            ramp["end"] = third
         return name, ScheduleSpec(ramp=RampSpec(**ramp))
     except ValidationError as e:
         msg = e.errors()[0]["msg"].removeprefix("Value error, ")

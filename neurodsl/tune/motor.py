@@ -67,10 +67,10 @@ __all__ = [
 
 MOTOR_TASK = "motor_pattern"
 
-Seconds = quantity(TIME, "a time", 1e-3, "s", "0.5 s")
-Angle = quantity(ANGLE, "an angle", 1.0, "rad", "0.02 rad")
-MilliVolt = quantity(VOLTAGE, "a voltage", 1.0, "mV", "1 mV")
-Fraction = quantity(DIMENSIONLESS, "a fraction", 1.0, "", "0.3")
+Seconds = quantity(TIME, "a time", "s", "0.5 s")
+Angle = quantity(ANGLE, "an angle", "rad", "0.02 rad")
+MilliVolt = quantity(VOLTAGE, "a voltage", "mV", "1 mV")
+Fraction = quantity(DIMENSIONLESS, "a fraction", "", "0.3")
 
 
 class ReplayRun(StrictModel):

@@ -59,12 +59,12 @@ __all__ = [
 NETWORK_TASK = "network"
 
 
-Seconds = quantity(TIME, "a time", 1e-3, "s", "0.5 s")
-Speed = quantity(LENGTH / TIME, "a speed", 1e3, "m/s", "0.55 m/s")
-Angle = quantity(ANGLE, "an angle", 1.0, "rad", "20 deg")
-MilliVolt = quantity(VOLTAGE, "a voltage", 1.0, "mV", "1 mV")
-Fraction = quantity(DIMENSIONLESS, "a fraction", 1.0, "", "0.3")
-Meters = quantity(LENGTH, "a length", 1.0, "m", "24 cm")
+Seconds = quantity(TIME, "a time", "s", "0.5 s")
+Speed = quantity(LENGTH / TIME, "a speed", "m/s", "0.55 m/s")
+Angle = quantity(ANGLE, "an angle", "rad", "20 deg")
+MilliVolt = quantity(VOLTAGE, "a voltage", "mV", "1 mV")
+Fraction = quantity(DIMENSIONLESS, "a fraction", "", "0.3")
+Meters = quantity(LENGTH, "a length", "m", "24 cm")
 
 
 class ParamSpec(StrictModel):

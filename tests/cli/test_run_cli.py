@@ -204,7 +204,7 @@ def test_run_with_a_ramp_records_it(tmp_path):
         "--out",
         out,
         "--ramp",
-        "d:0.3s:1.0:2.4",
+        "d:0.3s:1.0/s:2.4",
         "--record-every",
         "10",
         "--no-progress",

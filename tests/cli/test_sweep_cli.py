@@ -152,7 +152,7 @@ def test_a_four_limb_sweep_reports_the_gait(tmp_path):
         (("--method", "rk5"), "--method: unknown method 'rk5'"),
         (("--dt", "0"), "--dt: must be > 0 ms"),
         (("--min-amplitude", "-1"), "--min-amplitude: must be a finite number ≥ 0"),
-        (("--neural-noise", "-1"), "--neural-noise: must be a finite number ≥ 0 mV"),
+        (("--neural-noise", "-1"), "--neural-noise: must be a finite number 0 to 100 mV"),
         (("--values", "1:2:0"), "--values: '1:2:0' asks for 0 values"),
     ],
 )

@@ -201,11 +201,11 @@ CASES = [
     ("run-noise", ["run", str(HABU), "--noise", "-0.1", "--out", "{tmp}/o3"], 2, "--noise"),
     (
         "run-ramp",
-        ["run", str(HABU), "--ramp", "d:2s:-1:2", "--out", "{tmp}/o3"],
+        ["run", str(HABU), "--ramp", "d:2s:-1/s:2", "--out", "{tmp}/o3"],
         2,
         "rate must be a positive",
     ),
-    ("run-ramp-var", ["run", str(HABU), "--ramp", "dd:2s:1:2", "--out", "{tmp}/o3"], 2, "did you mean 'd'"),
+    ("run-ramp-var", ["run", str(HABU), "--ramp", "dd:2s:1/s:2", "--out", "{tmp}/o3"], 2, "did you mean 'd'"),
     ("run-video", ["run", str(HABU), "--video", "{tmp}/v.avi", "--out", "{tmp}/o3"], 2, ".mp4 or .gif"),
     (
         "run-method",

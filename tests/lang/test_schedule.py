@@ -8,7 +8,7 @@ from neurodsl.lang.schedule import RampSpec, ScheduleSpec, make_schedules, parse
 
 
 def test_a_ramp_by_rate_starts_at_the_runs_value_and_holds_its_end():
-    name, spec = parse_ramp_option("d:2s:0.083:2.6")
+    name, spec = parse_ramp_option("d:2s:0.083/s:2.6")
     (s,) = make_schedules({name: spec}, {"d": 1.9})
     assert s.value(0.0) == s.value(2.0) == 1.9
     assert s.value(3.0) == pytest.approx(1.983)
@@ -30,16 +30,25 @@ def test_steps_and_points():
 @pytest.mark.parametrize(
     "text, match",
     [
-        ("d:2s:-1:2.6", "rate must be a positive number"),
+        ("d:2s:-1/s:2.6", "rate must be a positive number"),
         ("d:2s:1s:2.6", "'end' must come after 'start'"),
-        ("d", "expects NAME:START:RATE:TO"),
+        ("d:2:1:2.6", "'end' must come after 'start'"),
+        ("d", "expects NAME:START:END:TO"),
         ("d:x:1:2", "expected a number with an optional unit"),
-        ("d:2s:0.1:nan", "'to' must be finite"),
+        ("d:2s:0.1/s:nan", "'to': not a finite number"),
+        ("d:2s:3s:1e300", "'to': 1e\\+300 is larger in magnitude"),
     ],
 )
 def test_bad_ramps_say_why(text, match):
     with pytest.raises(SpecError, match=match):
         parse_ramp_option(text)
+
+
+def test_a_ramp_has_one_meaning():
+    """The third field is the end time, bare or with a unit; only a rate says so (/s)."""
+    a, b = parse_ramp_option("d:2:4:2.4")[1], parse_ramp_option("d:2s:4000ms:2.4")[1]
+    assert a == b and a.ramp.end == 4.0 and a.ramp.rate is None
+    assert parse_ramp_option("d:2:4/s:2.4")[1].ramp.rate == 4.0
 
 
 def test_a_schedule_of_an_unknown_variable():
