@@ -45,6 +45,9 @@ def simulate(
     variables_file: Path = typer.Option(
         None, "--variables", help="variable file (YAML name: value, or a tuning run's best.yaml)"
     ),
+    wall_limit: str = typer.Option(
+        "300", "--wall-limit", help="solve_ivp methods: computing time allowed, seconds or with a unit"
+    ),
 ) -> None:
     """Simulate a network standalone; write traces.npz and run.json (spec, seed, versions)."""
     from ..integrate.simulate import simulate as run
@@ -68,6 +71,7 @@ def simulate(
                 substeps=count(substeps, "--substeps"),
                 variables=variables or None,
                 seed=seed_arg(seed),
+                wall_limit_s=seconds(wall_limit, "--wall-limit"),
             )
         except KeyError as e:
             raise SpecError(str(e.args[0])) from None

@@ -31,6 +31,7 @@ from ..core import integrators
 from ..core.errors import NumericError, SpecError
 from ..core.units import TIME, UnitError, parse_quantity
 from ..lang.resolve import ResolvedNetwork, load_network
+from .adaptive import SOLVE_IVP_WALL_LIMIT_S, run_solve_ivp
 from .results import SimulationResult, package_versions, resolved_spec
 from .sampling import Sampling
 
@@ -60,13 +61,15 @@ def simulate(
     seed: int | None = None,
     initial_state: np.ndarray | None = None,
     t0: float = 0.0,
+    wall_limit_s: float = SOLVE_IVP_WALL_LIMIT_S,
 ) -> SimulationResult:
     """Simulate a network on its own.  Durations/steps are ms or strings with units ("10 s").
 
     Defaults come from the spec's ``simulation`` section.  ``variables`` overrides named variables
     (a list of mappings runs a batch).  A non-finite state raises :class:`NumericError` naming the
     variable and the time.  The network's noise currents are sampled from ``seed`` (the spec's
-    ``simulation.seed`` by default; :mod:`neurodsl.compile.noise`).
+    ``simulation.seed`` by default; :mod:`neurodsl.compile.noise`).  A ``solve_ivp:`` run stops
+    after ``wall_limit_s`` seconds of computing, whatever its method (:mod:`.adaptive`).
     """
     if isinstance(spec, CompiledNetwork):
         cn = spec
@@ -95,7 +98,9 @@ def simulate(
         else np.array(np.broadcast_to(initial_state, (cn.batch, cn.n_state)))
     )
     wall0 = _time.perf_counter()
-    t, outs, states = _integrate(cn, Y, t0, dt_ms, nsteps, substeps, method, seed, sampling, rtol, atol)
+    t, outs, states = _integrate(
+        cn, Y, t0, dt_ms, nsteps, substeps, method, seed, sampling, rtol, atol, wall_limit_s
+    )
     wall = _time.perf_counter() - wall0
     meta = _meta(cn, duration_ms, dt_ms, method, substeps, seed, wall)
     if cn.batch == 1:
@@ -112,7 +117,9 @@ def simulate(
     )
 
 
-def _integrate(cn: CompiledNetwork, Y, t0, dt_ms, nsteps, substeps, method, seed, sampling, rtol, atol):
+def _integrate(
+    cn: CompiledNetwork, Y, t0, dt_ms, nsteps, substeps, method, seed, sampling, rtol, atol, wall_limit_s
+):
     """The run itself: the fixed-step kernel (with the network's noise sampled for it) or solve_ivp."""
     problem = integrators.check_method(method) or check_noise_method(method, cn.noise)
     if problem is not None:
@@ -129,7 +136,7 @@ def _integrate(cn: CompiledNetwork, Y, t0, dt_ms, nsteps, substeps, method, seed
         finally:
             cn.clear_noise()
     else:
-        t, outs, states = _run_solve_ivp(
+        t, outs, states = run_solve_ivp(
             cn,
             Y,
             t0,
@@ -139,6 +146,7 @@ def _integrate(cn: CompiledNetwork, Y, t0, dt_ms, nsteps, substeps, method, seed
             method.split(":", 1)[1] if ":" in method else "LSODA",
             rtol,
             atol,
+            wall_limit_s,
         )
     return t, outs, states
 
@@ -205,71 +213,3 @@ def _run_fixed(cn: CompiledNetwork, Y, t0, dt, nsteps, substeps, method, samplin
             )
     t = t0 + np.arange(nrec) * dt * sampling.every_steps
     return t, buf_o, buf_s
-
-
-#: wall-time limit of an adaptive (solve_ivp) run, s: a blown-up or too stiff network is stopped
-SOLVE_IVP_WALL_LIMIT_S = 300.0
-
-
-def _run_solve_ivp(cn: CompiledNetwork, Y, t0, dt, nsteps, sampling: Sampling, method: str, rtol, atol):
-    """Adaptive run with scipy, member by member, sampled on the recording grid; Y ends at the last state."""
-    from scipy.integrate import solve_ivp
-
-    t_eval = t0 + np.arange(0, nsteps + 1, sampling.every_steps) * dt
-    B = cn.batch
-    buf_s = np.zeros((B, len(t_eval), len(sampling.state_idx)))
-    buf_o = np.zeros((B, len(t_eval), len(sampling.out_idx)))
-    work = cn.make_work()
-    ext = cn.zero_external()
-    dydt = np.empty(cn.n_state)
-    deadline = _time.perf_counter() + SOLVE_IVP_WALL_LIMIT_S
-    for b in range(B):
-
-        def f(t, y, b=b):
-            cn.kernels.rhs_member(float(t), y, b, *cn.net_args, ext, work, dydt)
-            if not np.all(np.isfinite(dydt)):  # a blow-up: stop at once, naming the state and the time
-                i = int(np.argmax(~np.isfinite(dydt)))
-                raise NumericError(
-                    f"the derivative of '{cn.state_names[i]}' became non-finite at t = {t:.3f} ms "
-                    f"(solve_ivp {method})",
-                    time_ms=float(t),
-                    variable=cn.state_names[i],
-                )
-            if _time.perf_counter() > deadline:
-                raise NumericError(
-                    f"solve_ivp ({method}) ran longer than {SOLVE_IVP_WALL_LIMIT_S:g} s of wall time and "
-                    f"reached only t = {t:.3f} ms: the network is too stiff for this method here "
-                    "(try LSODA or Radau, or a fixed-step method)",
-                    time_ms=float(t),
-                )
-            return dydt.copy()
-
-        sol = solve_ivp(
-            f,
-            (t_eval[0], t_eval[-1]),
-            Y[b],
-            method=method,
-            t_eval=t_eval,
-            rtol=rtol,
-            atol=atol,
-            max_step=max(dt, 1.0),
-        )
-        if not sol.success:
-            raise NumericError(
-                f"solve_ivp ({method}) failed: {sol.message}",
-                time_ms=float(sol.t[-1]) if sol.t.size else None,
-            )
-        ys = sol.y.T
-        bad = ~np.isfinite(ys)
-        if bad.any():
-            r, c = np.argwhere(bad)[0]
-            raise NumericError(
-                f"state '{cn.state_names[c]}' became non-finite at t = {t_eval[r]:.3f} ms",
-                time_ms=float(t_eval[r]),
-                variable=cn.state_names[c],
-            )
-        buf_s[b] = ys[:, sampling.state_idx]
-        for r in range(len(t_eval)):
-            buf_o[b, r] = cn.outputs(ys[r], b, t_eval[r])[sampling.out_idx]
-        Y[b] = ys[-1]
-    return t_eval, buf_o, buf_s

@@ -7,12 +7,11 @@ from conftest import MARKIN
 from neurodsl.core.errors import NumericError
 
 
-def test_a_solve_ivp_run_over_its_wall_time_limit_stops(monkeypatch):
+def test_a_solve_ivp_run_over_its_wall_time_limit_stops():
     import neurodsl.integrate.simulate as sim
 
-    monkeypatch.setattr(sim, "SOLVE_IVP_WALL_LIMIT_S", 0.0)
     with pytest.raises(NumericError, match=r"ran longer than 0 s of wall time and reached only t = "):
-        sim.simulate(MARKIN, duration="1 s", method="solve_ivp:RK45")
+        sim.simulate(MARKIN, duration="1 s", method="solve_ivp:RK45", wall_limit_s=0.0)
 
 
 def test_a_non_finite_derivative_names_state_and_time(tmp_path):
