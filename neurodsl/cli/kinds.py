@@ -7,8 +7,8 @@ the JSON Schema of a kind.  Every problem is reported as ``file.yaml:line:col: p
 =============  ==============================================  ======================================
 kind           recognised by                                   checked by
 =============  ==============================================  ======================================
-network        ``neurodsl``, ``populations``, ``models``,      load + resolve + reference checks
-               ``circuits``, ``instances``, ``include``
+network        ``neurodsl``, ``populations``, ``models``,      load + resolve + reference checks (a part:
+               ``circuits``, ``instances``, ``include``        in the networks beside it that include it)
 tuning         ``neurodsl_tune``, or ``network`` with          :func:`neurodsl.tune.load_tune_spec`
                ``parameters``                                  (its network and tasks too)
 experiment     ``neurodsl_experiment``                         :func:`neurodsl.experiments.load_experiment`
@@ -49,7 +49,10 @@ def _network_check(p: Path):
     from ..graph.build import build_graph
     from ..lang.resolve import load_network
 
-    net = load_network(p)
+    try:
+        net = load_network(p)
+    except SpecError as e:
+        return _part_check(p, e)
     G = build_graph(net)
     ws = list(net.warnings) + list(G.graph.get("warnings", []))
     if not net.populations:
@@ -66,6 +69,35 @@ def _network_check(p: Path):
         f"{len(net.populations)} populations, {len(net.synapses)} synapses, {len(net.variables)} variables",
         ws,
     )
+
+
+def _part_check(p: Path, err: SpecError):
+    """A file that is not a network on its own (names it does not define: an interlimb coupling, a
+    circuit's part) checked as a part: in the networks beside it, or one folder up, that include it;
+    its own problems reported as found there, an including network's other problems not."""
+    from ..core.paths import record_path
+    from ..lang.loader import includers
+    from ..lang.resolve import load_network
+
+    outer, checked = includers(p), []
+    for net_file in outer:
+        try:
+            load_network(net_file)
+        except SpecError as e:
+            own = [d for d in e.diagnostics if d.file and Path(d.file).resolve() == p.resolve()]
+            if own:
+                raise SpecError(own) from None
+            continue  # the including network's own problems: not the part's
+        checked.append(record_path(net_file))
+    if not checked:
+        hint = Diagnostic(
+            "not a network on its own; if it is a part, validate a network that includes it (none "
+            "beside it, or one folder up, does and loads)",
+            str(p),
+            severity="warning",
+        )
+        raise SpecError(list(err.diagnostics) + [hint]) from None
+    return f"a part, not a network on its own: checked as included by {', '.join(checked)}", []
 
 
 def _tuning_check(p: Path):

@@ -27,12 +27,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import ClassVar, Optional, Union
+from typing import ClassVar, Optional
 
-from pydantic import Field, StrictInt
+from pydantic import Field
 
 from ..core.errors import Collector, SpecError, did_you_mean
-from ..core.validation import StrictModel, validate_document
+from ..core.validation import StrictModel, validate_document, versioned
 from ..core.yamlio import load_yaml
 from ..experiments import shipped_experiments
 from ..experiments.spec import load_experiment
@@ -64,7 +64,7 @@ class TopologySpec(StrictModel):
 
 class StudySpec(StrictModel):
     file_kind: ClassVar[str] = "a study file"
-    neurodsl_study: Union[StrictInt, str] = 1
+    neurodsl_study: versioned(("1",), "study file") = 1
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
     description: str = ""
     topologies: dict[str, TopologySpec] = Field(min_length=1)

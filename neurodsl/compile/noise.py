@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from ..core import integrators
+from ..lang.noise import check_noise_method
 from . import abi
 
 __all__ = [
@@ -40,25 +40,6 @@ __all__ = [
 WHITE_REFERENCE_MS = 1.0
 #: the most samples a run's noise tables may hold (batch x populations x steps): 2 GB of float64
 MAX_SAMPLES = 250_000_000
-
-
-def check_noise_method(method: str, noise: list) -> str | None:
-    """Why ``method`` cannot integrate ``noise`` (None: it can)."""
-    if not noise:
-        return None
-    if method not in integrators.INTEGRATORS:
-        return (
-            f"method '{method}' cannot take the network's noise currents: an adaptive solver assumes "
-            f"a smooth right-hand side; use a fixed-step method ({', '.join(integrators.INTEGRATORS)})"
-        )
-    white = [n.population for n in noise if n.kind == "white"]
-    if method == "rk4" and white:
-        return (
-            f"method 'rk4' cannot take the white noise into {white[0]}: it is held over each step and "
-            "rk4's last stage reads the next step's value; use exp_euler, exp_midpoint or euler "
-            "(or an OU noise)"
-        )
-    return None
 
 
 def sample_paths(noise: list, batch: int, t0: float, dt: float, nsteps: int, seed: int, h: float) -> tuple:

@@ -9,12 +9,13 @@ from __future__ import annotations
 
 import math
 import typing
-from typing import Annotated, Any, ClassVar, TypeVar
+from typing import Annotated, Any, ClassVar, TypeVar, Union
 
 from pydantic import (
     BaseModel,
     BeforeValidator,
     ConfigDict,
+    StrictInt,
     ValidationError,
     WithJsonSchema,
 )
@@ -23,7 +24,14 @@ from .errors import Diagnostic, SpecError, did_you_mean
 from .units import Dim, UnitError, dim_name, in_unit, parse_quantity, parse_unit
 from .yamlio import Document
 
-__all__ = ["validate_document", "pydantic_diagnostics", "StrictModel", "quantity", "not_declared"]
+__all__ = [
+    "validate_document",
+    "pydantic_diagnostics",
+    "StrictModel",
+    "quantity",
+    "not_declared",
+    "versioned",
+]
 
 
 class StrictModel(BaseModel):
@@ -32,6 +40,23 @@ class StrictModel(BaseModel):
     model_config = ConfigDict(extra="forbid", populate_by_name=True)
     #: what a file of this model is called in messages (the models of whole files set it)
     file_kind: ClassVar[str] = "a neurodsl file of this kind"
+
+
+def versioned(versions: tuple[str, ...], what: str):
+    """The type of a file's version field (``neurodsl: 1``, ``neurodsl_tune: 1``, ...): a number or
+    text that is one of ``versions``; anything else (``lots``, ``2``, ``true``, ``null``, a list) is
+    an error naming the versions this release reads."""
+
+    def check(v):
+        ok = isinstance(v, (int, float, str)) and not isinstance(v, bool) and str(v).strip() in versions
+        if not ok:
+            raise ValueError(
+                f"unknown {what} version {v!r} (this neurodsl reads version {', '.join(versions)})"
+            )
+        return v
+
+    schema = {"anyOf": [{"type": "integer"}, {"type": "string"}], "description": f"{what} version"}
+    return Annotated[Union[StrictInt, float, str], BeforeValidator(check), WithJsonSchema(schema)]
 
 
 def quantity(dim: Dim, what: str, unit: str = "", example: str = ""):

@@ -39,7 +39,7 @@ from ..body.task_options import TASK_DEFAULTS, check_task_options
 from ..core import integrators, paths
 from ..core.errors import Collector, Diagnostic, SpecError, did_you_mean
 from ..core.units import ANGLE, DIMENSIONLESS, LENGTH, TIME, VOLTAGE
-from ..core.validation import StrictModel, quantity, validate_document
+from ..core.validation import StrictModel, quantity, validate_document, versioned
 from ..core.yamlio import Document, load_yaml, relocated
 from ..lang.resolve import load_network
 from ..lang.schedule import ScheduleSpec
@@ -121,7 +121,7 @@ class SuccessSpec(StrictModel):
 
 class ExperimentSpec(StrictModel):
     file_kind: ClassVar[str] = "an experiment file"
-    neurodsl_experiment: Union[StrictInt, str] = 1
+    neurodsl_experiment: versioned(("1",), "experiment file") = 1
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
     description: str = ""
     paper: Optional[PaperResult] = None

@@ -15,6 +15,7 @@ from .network import (
     Monitor,
     Where,
 )
+from .noise import check_noise_method
 from .values import parse_value, time_ms
 
 __all__ = ["BindingSections"]
@@ -78,13 +79,22 @@ class BindingSections:
                     self.body_params.append(BodyBinding(target, pn, v.expr, bw))
 
     def check_simulation(self) -> None:
-        """The simulation defaults of this file: a known method, positive times, substeps >= 1."""
+        """The simulation defaults of this file: a known method that can take the network's noise,
+        positive times, substeps >= 1, a run of a sensible length."""
         sim = self.main_spec.simulation
         if sim is None:
+            problem = check_noise_method(self.simulation.method, list(self.noise.values()))
+            if problem is not None:  # the default method: where the noise is written
+                n = next(
+                    (n for n in self.noise.values() if n.kind == "white"), next(iter(self.noise.values()))
+                )
+                self.scope.report(n.where, f"with the default method {self.simulation.method}: {problem}")
             return
         self.simulation = sim
         sw = Where(self.main_doc.file, ("simulation",))
-        problem = integrators.check_method(sim.method)
+        problem = integrators.check_method(sim.method) or check_noise_method(
+            sim.method, list(self.noise.values())
+        )
         if problem is not None:
             self.scope.report(sw.child("method"), problem)
         ms = {}

@@ -21,7 +21,15 @@ from ..core.yamlio import Document, SourceMap, load_declared, load_yaml
 from .network import Where
 from .schema import NetworkSpec
 
-__all__ = ["Loader", "Section", "library_docs", "library_models", "map_include_files", "NETWORK_KEYS"]
+__all__ = [
+    "Loader",
+    "Section",
+    "library_docs",
+    "library_models",
+    "map_include_files",
+    "includers",
+    "NETWORK_KEYS",
+]
 
 #: the top-level keys of a network file: a file with none of them is not read as one
 NETWORK_KEYS = tuple(NetworkSpec.model_fields)
@@ -217,3 +225,28 @@ def map_include_files(include, fn) -> object:
         elif hasattr(entry, "keys") and isinstance(entry.get("file"), str):
             entry["file"] = fn(entry["file"])
     return include
+
+
+def includers(path: str | Path, limit: int = 3) -> list[Path]:
+    """Network files beside ``path`` or one folder up that include it (at most ``limit``, by
+    name): where a part — a file that is not a network on its own, such as an interlimb coupling
+    — is checked in context."""
+    target = Path(path).resolve()
+    out = []
+    for folder in (target.parent, target.parent.parent):
+        for cand in sorted(folder.glob("*.yaml")):
+            if cand.resolve() == target or target.name not in cand.read_text(
+                encoding="utf-8", errors="replace"
+            ):
+                continue
+            try:
+                inc = load_yaml(cand).data.get("include", [])
+            except (SpecError, AttributeError):
+                continue
+            found = []
+            map_include_files(inc if isinstance(inc, (list, str)) else [], lambda f: found.append(f) or f)
+            if any((cand.parent / f).resolve() == target for f in found if isinstance(f, str)):
+                out.append(cand)
+                if len(out) >= limit:
+                    return out
+    return out

@@ -18,6 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Optional
 
+from ..core import integrators
 from ..core.errors import did_you_mean
 from ..core.units import TIME, dim_name
 from .network import Population, Where
@@ -126,3 +127,22 @@ def _input(name: str, spec: NoiseSpec, w: Where, ir, scope: Scope) -> Optional[s
 def _quantity(raw, w: Where, what: str, scope: Scope):
     q = finite_quantity(raw, w, scope, what)
     return None if q is None else (q.value, q.dim)
+
+
+def check_noise_method(method: str, noise: list) -> str | None:
+    """Why ``method`` cannot integrate ``noise`` (None: it can)."""
+    if not noise:
+        return None
+    if method not in integrators.INTEGRATORS:
+        return (
+            f"method '{method}' cannot take the network's noise currents: an adaptive solver assumes "
+            f"a smooth right-hand side; use a fixed-step method ({', '.join(integrators.INTEGRATORS)})"
+        )
+    white = [n.population for n in noise if n.kind == "white"]
+    if method == "rk4" and white:
+        return (
+            f"method 'rk4' cannot take the white noise into {white[0]}: it is held over each step and "
+            "rk4's last stage reads the next step's value; use exp_euler, exp_midpoint or euler "
+            "(or an OU noise)"
+        )
+    return None

@@ -18,7 +18,7 @@ from pydantic import Field, field_validator, model_validator
 
 from ..core.anatomy import PHASES
 from ..core.errors import did_you_mean
-from ..core.validation import StrictModel
+from ..core.validation import StrictModel, versioned
 from .input_schema import (
     DriveSpec,
     DriveTargetSpec,
@@ -300,7 +300,7 @@ class NetworkSpec(StrictModel):
 
     file_kind: ClassVar[str] = "a neurodsl network file"
 
-    neurodsl: Optional[Union[str, int, float]] = Field(None, description="language version, e.g. '1'")
+    neurodsl: versioned(LANGUAGE_VERSIONS, "language") = Field(None, description="language version, e.g. '1'")
     name: Optional[str] = None
     description: Optional[str] = None
     include: list[Union[str, IncludeSpec]] = Field(
@@ -333,13 +333,4 @@ class NetworkSpec(StrictModel):
         for p in v:
             if not (p if isinstance(p, str) else p.file).strip():
                 raise ValueError("empty include path")
-        return v
-
-    @field_validator("neurodsl")
-    @classmethod
-    def _version(cls, v):
-        if v is not None and str(v).strip() not in LANGUAGE_VERSIONS:
-            raise ValueError(
-                f"unknown language version '{v}' (this neurodsl reads version {', '.join(LANGUAGE_VERSIONS)})"
-            )
         return v

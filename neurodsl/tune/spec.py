@@ -38,7 +38,7 @@ from ..analysis.naming import LEGS
 from ..body.task_options import MAX_SUPPORT
 from ..core.errors import did_you_mean
 from ..core.units import ANGLE, DIMENSIONLESS, LENGTH, TIME, VOLTAGE
-from ..core.validation import StrictModel, quantity
+from ..core.validation import StrictModel, quantity, versioned
 from .checkpoint import MAX_GENERATIONS, MAX_POPULATION
 from .optim import OPTIMIZERS
 
@@ -360,7 +360,7 @@ ADDITIVE_TERMS = ("locomotion_time", "survival", "distance")
 
 class TuneSpec(StrictModel):
     file_kind: ClassVar[str] = "a tuning spec"
-    neurodsl_tune: Optional[Union[int, str]] = Field(None, description="tuning spec version")
+    neurodsl_tune: versioned(("1",), "tuning spec") = Field(None, description="tuning spec version")
     description: Optional[str] = None
     network: str
     variables: dict[str, float] = Field(default_factory=dict)

@@ -28,11 +28,11 @@ import math
 from pathlib import Path
 from typing import Annotated, Any, ClassVar, Literal, Optional, Union
 
-from pydantic import ConfigDict, Field, RootModel, StrictFloat, StrictInt, field_validator
+from pydantic import ConfigDict, Field, RootModel, StrictFloat, StrictInt
 
 from ..analysis.motor_pattern import BurstPhase, MotorPattern
 from ..core.errors import Collector
-from ..core.validation import StrictModel, validate_document
+from ..core.validation import StrictModel, validate_document, versioned
 from ..core.yamlio import load_yaml
 
 __all__ = [
@@ -43,10 +43,10 @@ __all__ = [
     "load_kinematics",
     "target_model",
     "LEG_TYPES",
-    "TARGET_VERSION",
+    "TARGET_VERSIONS",
 ]
 
-TARGET_VERSION = 1
+TARGET_VERSIONS = ("1",)
 #: leg type -> the legs it stands for
 LEG_TYPES = {"fore": ("LF", "RF"), "hind": ("LH", "RH")}
 
@@ -122,7 +122,7 @@ class TargetSpec(StrictModel):
 
     file_kind: ClassVar[str] = "a target file"
 
-    neurodsl_target: Union[StrictInt, str] = Field(TARGET_VERSION, description="target file version")
+    neurodsl_target: versioned(TARGET_VERSIONS, "target file") = Field(1, description="target file version")
     kind: Literal["motor_pattern"]
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
     description: str = ""
@@ -139,13 +139,6 @@ class TargetSpec(StrictModel):
     phase_convention: Optional[str] = None
     not_obtained: Optional[list[dict[str, Any]]] = None
     notes: Optional[Any] = None
-
-    @field_validator("neurodsl_target")
-    @classmethod
-    def _version(cls, v):
-        if v != TARGET_VERSION:
-            raise ValueError(f"this neurodsl reads target files of version {TARGET_VERSION}, not {v!r}")
-        return v
 
 
 class KinematicsLeg(StrictModel):
@@ -170,14 +163,12 @@ class KinematicsSpec(StrictModel):
 
     model_config = ConfigDict(extra="allow")
 
-    neurodsl_target: Union[StrictInt, str] = Field(TARGET_VERSION, description="target file version")
+    neurodsl_target: versioned(TARGET_VERSIONS, "target file") = Field(1, description="target file version")
     kind: Literal["kinematics"]
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
     description: str = ""
     legs: dict[Literal["fore", "hind"], KinematicsLeg] = Field(min_length=1)
     sources: dict[str, str] = Field(default_factory=dict)
-
-    _version = field_validator("neurodsl_target")(TargetSpec._version.__func__)
 
 
 class TargetFile(RootModel[Annotated[Union[TargetSpec, KinematicsSpec], Field(discriminator="kind")]]):

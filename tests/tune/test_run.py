@@ -291,7 +291,10 @@ def test_a_run_where_every_candidate_fails_says_so_and_writes_no_best(tmp_path):
 
 @pytest.mark.parametrize(
     "args, match",
-    [(["--generations", "-1"], "--generations: must be ≥ 1"), (["--workers", "0"], "--workers: must be ≥ 1")],
+    [
+        (["--generations", "-1"], "--generations: must be 1 to 100,000"),
+        (["--workers", "0"], "--workers: must be 1 to 1,024"),
+    ],
 )
 def test_tune_refuses_nonsense_counts(tmp_path, capsys, args, match):
     from neurodsl.cli import main
