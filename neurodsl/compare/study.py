@@ -28,7 +28,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from ..core.outputs import claim, write_atomic
+from ..core.outputs import claim, ensure_dir, write_atomic
 from ..core.paths import record_path
 from ..experiments import load_experiment, run_experiment
 from ..experiments.report import load_results
@@ -56,8 +56,7 @@ def run_study(
 ) -> dict:
     """Run the study into ``out`` (see the module doc); its record (``study.json``)."""
     st = study if isinstance(study, Study) else load_study(study)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = ensure_dir(out)
     with claim(out, "neurodsl compare --study"):
         for t in st.topologies:  # the stages of every tuned topology, then its best seed's values run
             if t.stages or t.side_stages:

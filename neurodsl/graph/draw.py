@@ -43,6 +43,8 @@ def draw_graph(
         raise SpecError(f"{out}: unknown graph format '{suffix or '(none)'}' (use {', '.join(FORMATS)})")
     if view is not None:
         check_view(view)
+    if G.number_of_nodes() == 0:
+        raise SpecError(f"{G.graph.get('name') or 'the network'} defines no populations: nothing to draw")
     if suffix == ".html":
         return write_page(G, out, view=view, instance=instance, show_zero=show_zero, other=other, names=names)
     scene = scene_for(G, view, instance, show_zero, other, names)

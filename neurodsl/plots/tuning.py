@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-import json
+import math
 from pathlib import Path
 
 from ..core.errors import SpecError
-from ..core.outputs import save_figure
+from ..core.files import read_json_record
+from ..core.outputs import ensure_dir, save_figure
 
 __all__ = ["plot_tuning", "is_tuning_dir"]
 
@@ -28,7 +29,7 @@ def plot_tuning(d: str | Path, out: str | Path | None = None) -> list[Path]:
     hp = d / "history.json"
     if not hp.exists():
         raise SpecError(f"{d}: not a tuning directory (no history.json)")
-    hist = json.loads(hp.read_text())
+    hist = _history(hp)
     g = [r["generation"] for r in hist]
     nan = float("nan")
     best = [nan if r["best"] is None else r["best"] for r in hist]
@@ -46,9 +47,27 @@ def plot_tuning(d: str | Path, out: str | Path | None = None) -> list[Path]:
     )
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=8)
-    o = Path(out) if out is not None else d
-    o.mkdir(parents=True, exist_ok=True)
+    o = ensure_dir(Path(out) if out is not None else d)
     p = o / "fitness.png"
     save_figure(fig, p, dpi=120)
     plt.close(fig)
     return [p]
+
+
+def _history(p: Path) -> list[dict]:
+    """The rows of a tuning run's ``history.json``, checked: a list of mappings with a whole
+    ``generation`` and numbers (or null) for the fitness columns."""
+    rows = read_json_record(p, "a tuning history")
+
+    def number(v) -> bool:
+        return v is None or (isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v))
+
+    ok = isinstance(rows, list) and all(
+        isinstance(r, dict)
+        and isinstance(r.get("generation"), int)
+        and all(number(r.get(k)) for k in ("best", "mean", "best_so_far", "failed"))
+        for r in rows
+    )
+    if not ok or not rows:
+        raise SpecError(f"{p}: not a tuning history (a list of generations with their fitness)")
+    return rows

@@ -29,7 +29,7 @@ from typing import Any, Callable, Optional
 import numpy as np
 
 from ..core.errors import SpecError
-from ..core.outputs import claim, write_atomic
+from ..core.outputs import claim, ensure_dir, write_atomic
 from ..plots.tuning import plot_tuning
 from .apply import apply_to_spec, best_network
 from .checkpoint import CHECKPOINT, load_checkpoint
@@ -134,7 +134,7 @@ def run_tuning(
             f"{out}: already holds a tuning run; continue it with 'neurodsl tune --resume {out}' "
             "or choose another --out"
         )
-    out.mkdir(parents=True, exist_ok=True)
+    ensure_dir(out)
     write_atomic(out / "tune.yaml", problem.text.encode())
     opt = make_optimizer(problem)
     G = int(generations or problem.spec.optimizer.generations)
