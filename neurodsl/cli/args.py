@@ -16,6 +16,7 @@ import typer
 
 from ..core.errors import SpecError
 from ..core.integrators import MAX_DURATION_S  # the longest run a command accepts
+from ..core.outputs import LOCK_NAME
 from ..core.units import UnitError, in_unit
 
 __all__ = [
@@ -24,6 +25,8 @@ __all__ = [
     "parse_opts",
     "echo_json",
     "quantity",
+    "fresh_output",
+    "FORCE_HELP",
     "seed",
     "workers",
     "seconds",
@@ -57,6 +60,28 @@ def _value(text: str):
         except ValueError:
             pass
     return text.strip()
+
+
+FORCE_HELP = "write over what the output holds already (refused without it)"
+
+
+def fresh_output(out: Path | None, force: bool, option: str = "--out") -> None:
+    """The one overwrite policy of every writing command: an output that holds something already —
+    a folder with files in it (its lock file aside), or a file — is refused unless ``--force``; a
+    command that continues its own work (``--resume``) does not call this."""
+    if out is None or force:
+        return
+    out = Path(out)
+    if out.is_dir():
+        held = sorted(p.name for p in out.iterdir() if p.name != LOCK_NAME)
+        if held:
+            shown = ", ".join(held[:4]) + (f" and {len(held) - 4} more" if len(held) > 4 else "")
+            raise SpecError(
+                f"{option} {out}: holds {len(held)} file{'s' * (len(held) > 1)} already ({shown}); "
+                "give --force to write over them, or choose another output"
+            )
+    elif out.exists():
+        raise SpecError(f"{option} {out}: exists already; give --force to replace it, or choose another name")
 
 
 def parse_key_values(items, option: str = "--opt") -> dict:

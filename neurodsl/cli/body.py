@@ -18,7 +18,7 @@ import typer
 from ..body.spec import LEGS
 from ..core.errors import SpecError
 from ..core.paths import find_input
-from .args import count, nonnegative, seconds
+from .args import FORCE_HELP, count, fresh_output, nonnegative, seconds
 from .args import seed as seed_arg
 
 __all__ = ["register", "body_summary"]
@@ -183,10 +183,12 @@ def body_cmd(
     mjcf_out: Optional[Path] = typer.Option(None, "--mjcf", help="export MJCF (with assets) here"),
     task: Optional[str] = typer.Option(None, help="with --mjcf: export the whole scene of a task"),
     param: List[str] = typer.Option([], "--param", "-p", help="task parameter KEY=VALUE"),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ):
     """Total mass, segments, joints with ranges, and muscles of a body spec."""
     from ..body.spec import load_body
 
+    fresh_output(mjcf_out, force, "--mjcf")
     spec = load_body(find_input(bodyspec, "body"))
     if mjcf_out is not None:
         from dm_control import mjcf
@@ -233,6 +235,7 @@ def render_cmd(
     height: int = typer.Option(360, help="pixels (16 to 4096)"),
     camera: str = typer.Option("cat/track"),
     seed: int = typer.Option(0),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ):
     """Film the cat headless (MUJOCO_GL=egl) with a tracking camera: a closed-loop run directory
     (re-run from its run.json and checked against its traces), or a body spec under constant,
@@ -246,6 +249,7 @@ def render_cmd(
     width, height = count(width, "--width", 16, 4096), count(height, "--height", 16, 4096)
     if out.suffix.lower() not in (".mp4", ".gif", ".png"):
         raise SpecError(f"--out {out}: use a .mp4, .gif or .png file name")
+    fresh_output(out, force)
     if bodyspec is not None and bodyspec.is_dir():
         p = replay_run(bodyspec, out, camera=camera)
         typer.echo(f"wrote {p} (replayed {bodyspec}, the same trajectory as its traces)")

@@ -17,7 +17,7 @@ import typer
 
 from ..core.errors import SpecError
 from ..core.paths import find_input
-from .args import count, parse_sets, seconds
+from .args import FORCE_HELP, count, fresh_output, parse_sets, seconds
 from .args import workers as workers_arg
 
 __all__ = ["register"]
@@ -60,6 +60,9 @@ def register(app: typer.Typer) -> None:
         ),
         page: Path = typer.Option(None, "--page", help="with --study-page: the docs page to update"),
         progress: bool = typer.Option(True, help="with --study: show a progress bar"),
+        force: bool = typer.Option(
+            False, "--force", help=FORCE_HELP + "; with --study, its stages and experiments run again"
+        ),
     ) -> None:
         """Compare CPG topologies on the same body, task and metrics (table + figures); with --study,
         the topology study: each topology with its tuned values through the same experiments."""
@@ -68,9 +71,10 @@ def register(app: typer.Typer) -> None:
         if study_page is not None:
             return _study_page(study_page, page)
         if study is not None:
-            return _study(study, out, workers, resume, figures, progress)
+            return _study(study, out, workers, resume, figures, progress, force)
         if not specs or out is None:
             raise SpecError("compare: give network specs and --out (or --study FILE --out DIR)")
+        fresh_output(out, force)
 
         duration, transient = seconds(duration), seconds(transient, "--transient", allow_zero=True)
         if transient >= duration:
@@ -97,7 +101,9 @@ def register(app: typer.Typer) -> None:
         typer.echo("wrote " + ", ".join(str(p) for p in res.files))
 
 
-def _study(study: Path, out: Path | None, workers: int, resume: bool, figures: bool, progress: bool) -> None:
+def _study(
+    study: Path, out: Path | None, workers: int, resume: bool, figures: bool, progress: bool, force: bool
+) -> None:
     import sys
 
     from ..compare.study import run_study
@@ -105,6 +111,8 @@ def _study(study: Path, out: Path | None, workers: int, resume: bool, figures: b
 
     if out is None:
         raise SpecError("compare --study: give --out DIR")
+    if not resume:
+        fresh_output(out, force)
     workers = workers_arg(workers)
     st = load_study(find_input(study, "study"))
     typer.echo(f"study {st.spec.name}: {st.describe()}", err=True)
@@ -117,9 +125,9 @@ def _study(study: Path, out: Path | None, workers: int, resume: bool, figures: b
             def tick(k: int, n: int, label: str) -> None:
                 bar.update(task, completed=k, total=n, description=label)
 
-            run_study(st, out, workers=workers, resume=resume, figures=figures, progress=tick)
+            run_study(st, out, workers=workers, resume=resume, figures=figures, progress=tick, fresh=force)
     else:
-        run_study(st, out, workers=workers, resume=resume, figures=figures)
+        run_study(st, out, workers=workers, resume=resume, figures=figures, fresh=force)
     typer.echo((out / "study.md").read_text())
     typer.echo(f"wrote {out / 'study.json'}, study.md, study.csv" + (", figures" if figures else ""))
 

@@ -14,6 +14,7 @@ from typing import List, Optional
 import typer
 
 from ..core.errors import SpecError, did_you_mean
+from .args import FORCE_HELP, fresh_output
 from .args import workers as workers_arg
 
 __all__ = ["register", "shipped", "resolve"]
@@ -72,10 +73,13 @@ def register(app: typer.Typer) -> None:
         resume: bool = typer.Option(False, "--resume", help="continue an interrupted experiment in --out"),
         figures: bool = typer.Option(True, help="draw the figures"),
         progress: bool = typer.Option(True, help="show a progress bar"),
+        force: bool = typer.Option(False, "--force", help=FORCE_HELP + "; an experiment there starts over"),
     ) -> None:
         """Run every condition, repetition and phase of an experiment; write results and a report."""
         from ..experiments import load_experiment, run_experiment
 
+        if not resume:
+            fresh_output(out, force)
         ex = load_experiment(resolve(experiment))
         with _bar(progress and sys.stderr.isatty(), ex.n_runs, ex.name) as update:
             res = run_experiment(
@@ -86,6 +90,7 @@ def register(app: typer.Typer) -> None:
                 resume=resume,
                 figures=figures,
                 progress=update,
+                fresh=force and not resume,
             )
         typer.echo((out / "report.md").read_text())
         ok = sum(bool(r.get("success")) for r in res.runs)

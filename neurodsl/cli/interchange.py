@@ -7,6 +7,8 @@ from pathlib import Path
 import typer
 
 from ..core.errors import SpecError
+from ..core.paths import find_input
+from .args import FORCE_HELP, fresh_output, milliseconds, parse_sets, seconds
 
 __all__ = ["register"]
 
@@ -26,21 +28,22 @@ def export(
         None, "--dt", help="the LEMS simulation's (forward Euler) step (default: the spec's dt / substeps)"
     ),
     set_: list[str] = typer.Option([], "--set", help="NAME=VALUE: a variable's value for the export"),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Write a network as NeuroML2/LEMS; list what cannot be expressed (body feedback, noise, motors)."""
-    from ..integrate.simulate import as_ms
     from ..interchange.neuroml.export import export_network
     from ..lang.resolve import load_network
-    from .args import parse_sets
 
     if to not in FORMATS:
         raise SpecError(f"--to: unknown format '{to}' (known: {', '.join(FORMATS)})")
-    net = load_network(spec)
+    fresh_output(out, force, "-o")
+    duration_s = seconds(duration, "--duration")
+    net = load_network(find_input(spec, "network"))
     exp = export_network(
         net,
         parse_sets(set_) if set_ else None,
-        as_ms(duration, "--duration") if duration else None,
-        as_ms(dt, "--dt") if dt else None,
+        None if duration_s is None else duration_s * 1000.0,
+        milliseconds(dt, "--dt"),
     )
     for p in exp.write(out):
         typer.echo(f"wrote {p}")
@@ -55,23 +58,33 @@ def export(
 def import_(
     document: Path = typer.Argument(..., help="a LEMS simulation file (LEMS_NAME.xml) of a rate network"),
     out: Path = typer.Option(..., "-o", "--out", help="the neurodsl spec to write (.yaml)"),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Read a NeuroML2/LEMS rate network (as neurodsl exports them) back into a neurodsl spec."""
+    import io
+
     from ruamel.yaml import YAML
 
+    from ..core.outputs import ensure_dir, write_atomic
     from ..interchange.neuroml.importer import import_document
     from ..lang.resolve import load_network
 
     if not document.exists():
         raise SpecError(f"{document}: no such file")
+    fresh_output(out, force, "-o")
     spec = import_document(document)
-    out.parent.mkdir(parents=True, exist_ok=True)
+    ensure_dir(out.parent if str(out.parent) else Path("."))
     y = YAML()
     y.default_flow_style = False
-    with out.open("w") as f:
-        f.write(f"# neurodsl spec imported from {document.name}\n")
-        y.dump(spec, f)
-    load_network(out)  # what was written must load
+    buf = io.StringIO()
+    buf.write(f"# neurodsl spec imported from {document.name}\n")
+    y.dump(spec, buf)
+    write_atomic(out, buf.getvalue())
+    try:
+        load_network(out)  # what was written must load
+    except SpecError:
+        out.unlink(missing_ok=True)
+        raise
     typer.echo(f"wrote {out} ({len(spec.get('populations', {}))} populations)")
 
 

@@ -9,7 +9,7 @@ import typer
 
 from ..core.errors import SpecError
 from ..core.paths import find_input
-from .args import echo_json
+from .args import FORCE_HELP, echo_json, fresh_output
 from .kinds import KINDS
 
 _KIND_NAMES = ", ".join(KINDS)
@@ -69,6 +69,7 @@ def graph(
         None, "--instance", help="the circuit instance the circuit view shows (default: the first)"
     ),
     show_zero: bool = typer.Option(False, "--show-zero", help="draw zero-weight connections too"),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Draw the connectivity: one view as a figure, or every view in an interactive page (.html)."""
     from ..graph.build import build_graph
@@ -82,6 +83,7 @@ def graph(
         raise SpecError(f"{out}: unknown graph format '{out.suffix or '(none)'}' (use {', '.join(FORMATS)})")
     if len(specs) > 2:
         raise SpecError(f"graph takes one network spec, or two for --view diff (got {len(specs)})")
+    fresh_output(out, force, "-o")
     if len(specs) == 2 and view not in (None, "diff"):
         raise SpecError(f"two specs are compared by --view diff, not --view {view}")
     if view == "diff" and len(specs) == 1 and out.suffix.lower() != ".html":

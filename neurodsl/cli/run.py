@@ -16,9 +16,11 @@ from ..core import integrators
 from ..core.errors import SpecError
 from ..core.paths import find_input
 from .args import (
+    FORCE_HELP,
     MAX_NEURAL_NOISE_MV,
     count,
     echo_json,
+    fresh_output,
     milliseconds,
     nonnegative,
     parse_opts,
@@ -48,6 +50,7 @@ def simulate(
     wall_limit: str = typer.Option(
         "300", "--wall-limit", help="solve_ivp methods: computing time allowed, seconds or with a unit"
     ),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Simulate a network standalone; write traces.npz and run.json (spec, seed, versions)."""
     from ..integrate.simulate import simulate as run
@@ -61,6 +64,7 @@ def simulate(
         )
     from ..core.outputs import claim
 
+    fresh_output(out, force)
     with claim(out, "neurodsl simulate"):
         try:
             res = run(
@@ -127,6 +131,7 @@ def run(
         help="record the traces in double precision (a replay of the run then reproduces it bit for bit)",
     ),
     progress: bool = typer.Option(True, help="show a progress bar"),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Run network <-> muscles <-> physics in lock-step on a task; write traces and run.json."""
     from ..core.outputs import claim
@@ -142,6 +147,9 @@ def run(
     )
     if video is not None and video.suffix.lower() not in (".mp4", ".gif"):
         raise SpecError(f"--video {video}: use a .mp4 or .gif file name")
+    fresh_output(out, force)
+    if video is not None and video.parent.resolve() != Path(out).resolve():
+        fresh_output(video, force, "--video")
     with claim(out, "neurodsl run"):
         loop, schedules = _closed_loop(
             spec, task, method, substeps, neural_dt, set_, variables_file, ramp, opt

@@ -21,7 +21,17 @@ from ..analysis.rhythm import MIN_AMPLITUDE
 from ..core import integrators
 from ..core.errors import SpecError, did_you_mean
 from ..core.paths import find_input
-from .args import MAX_NEURAL_NOISE_MV, count, echo_json, milliseconds, nonnegative, parse_sets, seconds
+from .args import (
+    FORCE_HELP,
+    MAX_NEURAL_NOISE_MV,
+    count,
+    echo_json,
+    fresh_output,
+    milliseconds,
+    nonnegative,
+    parse_sets,
+    seconds,
+)
 from .args import seed as seed_arg
 
 __all__ = ["register", "parse_values"]
@@ -144,10 +154,12 @@ def sweep(
     traces: bool = typer.Option(True, help="with --out, keep each value's run directory under values/"),
     as_json: bool = typer.Option(False, "--json"),
     progress: bool = typer.Option(True, help="show a progress bar"),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Run the network at several values of one variable; per value: frequency, phase lags, gait."""
     from ..lang.resolve import load_network
 
+    fresh_output(out, force)
     spec = find_input(spec, "network")
     net = load_network(spec)
     checked = _options(

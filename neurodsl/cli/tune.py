@@ -17,7 +17,7 @@ import typer
 
 from ..core.paths import find_input
 from ..tune.checkpoint import MAX_GENERATIONS
-from .args import count
+from .args import FORCE_HELP, count, fresh_output
 from .args import seed as seed_arg
 from .args import workers as workers_arg
 
@@ -56,13 +56,14 @@ def register(app: typer.Typer) -> None:
             "--start",
             help="start values (a variable file or an earlier run's best.yaml), in place of the spec's",
         ),
+        force: bool = typer.Option(False, "--force", help=FORCE_HELP + "; a run there starts over"),
     ) -> None:
         """Tune named variables of a network with the paper's GA (or CMA-ES); checkpointed, resumable."""
         from ..core.errors import SpecError
         from ..tune.run import resume_tuning, run_tuning
 
         if apply is not None:
-            return _apply(apply, to, network)
+            return _apply(apply, to, network, force)
         if dry_run:
             if tunespec is None:
                 raise SpecError("--dry-run needs a tuning spec")
@@ -80,6 +81,7 @@ def register(app: typer.Typer) -> None:
         else:
             if tunespec is None or out is None:
                 raise SpecError("usage: neurodsl tune TUNESPEC --out DIR  (or: neurodsl tune --resume DIR)")
+            fresh_output(out, force)
             res = run_tuning(
                 find_input(tunespec, "tuning"),
                 out,
@@ -89,17 +91,19 @@ def register(app: typer.Typer) -> None:
                 progress=show,
                 seed=seed,
                 start=None if start is None else find_input(start),
+                fresh=force,
             )
         _report(res)
 
 
-def _apply(apply: Path, to: Optional[Path], network: Optional[Path]) -> None:
+def _apply(apply: Path, to: Optional[Path], network: Optional[Path], force: bool) -> None:
     """``tune --apply DIR --to COPY``: a copy of the network spec with the run's best values."""
     from ..core.errors import SpecError
     from ..tune.run import apply_to_spec, best_network
 
     if to is None:
         raise SpecError("--apply needs --to FILE (the copy of the network spec to write)")
+    fresh_output(to, force, "--to")
     spec = find_input(network, "network") if network is not None else best_network(apply)
     p = apply_to_spec(spec, apply, to)
     typer.echo(f"wrote {p} with the best values of {apply} (network {spec})")

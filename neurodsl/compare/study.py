@@ -53,8 +53,10 @@ def run_study(
     resume: bool = False,
     figures: bool = True,
     progress: Optional[Callable[[int, int, str], None]] = None,
+    fresh: bool = False,
 ) -> dict:
-    """Run the study into ``out`` (see the module doc); its record (``study.json``)."""
+    """Run the study into ``out`` (see the module doc); its record (``study.json``).  ``fresh``: its
+    stages and experiments run again, over what ``out`` holds."""
     st = study if isinstance(study, Study) else load_study(study)
     out = ensure_dir(out)
     with claim(out, "neurodsl compare --study"):
@@ -66,6 +68,7 @@ def run_study(
                     st.spec.seeds,
                     workers=workers,
                     tick=None if progress is None else (lambda label: progress(0, 0, label)),
+                    fresh=fresh,
                 )
                 t.values, _ = best_values(t, out, st.spec.seeds)
         plans = [
@@ -87,6 +90,7 @@ def run_study(
                     workers=workers,
                     resume=resume and d.is_dir(),
                     figures=False,
+                    fresh=fresh,
                     progress=None
                     if progress is None
                     else (lambda k, n, base=done_before, lab=label: progress(base + k, total, lab)),

@@ -73,8 +73,11 @@ def _finished(d: Path, spec: Path) -> bool:
     return (d / "best.yaml").is_file() and len(_history(d)) >= _generations_of(spec)
 
 
-def _run(spec: Path, d: Path, seed: int, start: Optional[Path], workers) -> None:
-
+def _run(spec: Path, d: Path, seed: int, start: Optional[Path], workers, fresh: bool = False) -> None:
+    """One stage's run: read back when finished, resumed when interrupted (``fresh``: run again)."""
+    if fresh:
+        run_tuning(spec, d, workers=workers, progress=False, plot=True, seed=seed, start=start, fresh=True)
+        return
     if _finished(d, spec):
         return
     if (d / CHECKPOINT).is_file():
@@ -84,7 +87,12 @@ def _run(spec: Path, d: Path, seed: int, start: Optional[Path], workers) -> None
 
 
 def run_stages(
-    topology, out: Path, seeds: list[int], workers=None, tick: Optional[Callable[[str], None]] = None
+    topology,
+    out: Path,
+    seeds: list[int],
+    workers=None,
+    tick: Optional[Callable[[str], None]] = None,
+    fresh: bool = False,
 ) -> None:
     """Every stage of ``topology`` (a :class:`~neurodsl.compare.study_spec.Topology`) with every seed."""
     for seed in seeds:
@@ -93,12 +101,12 @@ def run_stages(
             d = stage_dir(out, topology.name, seed, spec)
             if tick:
                 tick(f"{topology.name} s{seed} {stage_name(spec)}")
-            _run(spec, d, seed, None if prev is None else prev / "best.yaml", workers)
+            _run(spec, d, seed, None if prev is None else prev / "best.yaml", workers, fresh)
             prev = d
         for spec in topology.side_stages:
             if tick:
                 tick(f"{topology.name} s{seed} {stage_name(spec)}")
-            _run(spec, stage_dir(out, topology.name, seed, spec), seed, None, workers)
+            _run(spec, stage_dir(out, topology.name, seed, spec), seed, None, workers, fresh)
 
 
 def _best_fitness(d: Path) -> Optional[float]:

@@ -119,11 +119,15 @@ def run_experiment(
     resume: bool = False,
     figures: bool = True,
     progress: Callable[[int, int], None] | None = None,
+    fresh: bool = False,
 ) -> ExperimentResult:
-    """Run every run of an experiment into ``out`` (see the module doc)."""
+    """Run every run of an experiment into ``out`` (see the module doc); ``fresh``: an experiment
+    there starts over (its runs are forgotten)."""
     ex = spec if isinstance(spec, Experiment) else load_experiment(spec)
     out = ensure_dir(out)
     with claim(out, f"experiment {ex.name}"):
+        if fresh and not resume:
+            (out / RUNS_FILE).unlink(missing_ok=True)
         done = _done(out) if resume else {}
         if not resume and (out / RUNS_FILE).exists():
             raise SpecError(

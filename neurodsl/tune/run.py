@@ -50,7 +50,20 @@ __all__ = [
     "best_network",
     "evaluate_population",
     "CHECKPOINT",
+    "RUN_FILES",
 ]
+
+#: the files a tuning run writes into its folder (a fresh run there removes them first)
+RUN_FILES = (
+    "tune.yaml",
+    CHECKPOINT,
+    "history.json",
+    "history.csv",
+    "best.yaml",
+    "best_terms.json",
+    "failures.jsonl",
+    "fitness.png",
+)
 
 
 @dataclass
@@ -123,12 +136,17 @@ def run_tuning(
     on_generation: Optional[Callable[[int, dict], None]] = None,
     seed: int | None = None,
     start: str | Path | None = None,
+    fresh: bool = False,
 ) -> TuneResult:
-    """Run a tuning spec from scratch into ``out_dir`` (which must not hold a run already);
+    """Run a tuning spec from scratch into ``out_dir`` (which must not hold a run already, unless
+    ``fresh``: then the files of the run there are removed first);
     ``seed``, ``start``: in place of the spec's optimiser seed and start values
     (:func:`~neurodsl.tune.problem.load_tune_spec`)."""
     problem = spec if isinstance(spec, TuneProblem) else load_tune_spec(spec, seed=seed, start=start)
     out = Path(out_dir)
+    if fresh:  # start over: the files of an earlier run here go
+        for name in RUN_FILES:
+            (out / name).unlink(missing_ok=True)
     if (out / CHECKPOINT).exists():
         raise SpecError(
             f"{out}: already holds a tuning run; continue it with 'neurodsl tune --resume {out}' "
