@@ -126,7 +126,7 @@ class CatCore:
         self.joint_qpos = np.array([model.jnt_qposadr[nid(obj.mjOBJ_JOINT, j)] for j in bl.mj_joints])
         self.joint_dof = np.array([model.jnt_dofadr[nid(obj.mjOBJ_JOINT, j)] for j in bl.mj_joints])
         self.muscles = MuscleModel(spec, model.opt.timestep)
-        self._inv_L = self.muscles.P[1]  # a view: parameter changes show up in lnorm
+        self._inv_L = self.muscles.inv_L_opt  # a view: parameter changes show up in lnorm
         self.release_time = release_time
         self._eq_hold = (
             mujoco.mj_name2id(model, obj.mjOBJ_EQUALITY, "pendulum_hold") if release_time is not None else -1

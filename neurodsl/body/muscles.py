@@ -54,6 +54,8 @@ __all__ = [
     "HAVE_NUMBA",
     "CONSTANT_NAMES",
     "PARAMETER_NAMES",
+    "NETWORK_PARAMETERS",
+    "NETWORK_CONSTANTS",
 ]
 
 try:  # numba is a declared dependency; keep a numpy fallback for exotic platforms
@@ -68,7 +70,16 @@ except ImportError:  # pragma: no cover
 CONSTANT_NAMES = ("beta", "omega", "rho", "V_max", "c_v0", "c_v1", "b_v", "a_v0", "a_v1", "a_v2", "k1")
 #: the per-muscle parameters, in the order of the rows of ``P`` (row 1 holds 1/L_opt, not L_opt)
 PARAMETER_NAMES = ("F_max", "L_opt", "k_stiff", "l_eq", "lambda")
+#: the parameters a network spec may set from its variables (``body.muscles``, the Literal of
+#: ``neurodsl.lang.schema.BodyBindingSpec``, held equal by ``tests/body/test_muscles.py``): all but
+#: ``L_opt``, which is the body's geometry (it scales the sensors' ``lnorm`` too)
+NETWORK_PARAMETERS = tuple(n for n in PARAMETER_NAMES if n != "L_opt")
+#: the muscle model constants a network spec may set (``body.muscle_model``)
+NETWORK_CONSTANTS = ("k1",)
 _ROW_OF = {**{name: i for i, name in enumerate(PARAMETER_NAMES)}, "lam": PARAMETER_NAMES.index("lambda")}
+# the rows of P and the entries of C by name (module constants: the numba kernel reads them as literals)
+_F_MAX, _INV_L_OPT, _K_STIFF, _L_EQ, _LAMBDA = (_ROW_OF[n] for n in PARAMETER_NAMES)
+_BETA, _OMEGA, _RHO, _V_MAX, _C_V0, _C_V1, _B_V, _A_V0, _A_V1, _A_V2, _K1 = range(len(CONSTANT_NAMES))
 
 
 # ----------------------------------------------------------------------------- reference (numpy)
@@ -107,8 +118,8 @@ def _muscle_step_py(length, velocity, u, act, P, C, alpha_up, alpha_down, force,
     the actuator force ``ctrl + bias2·v`` is −F now and MuJoCo's implicit integrators treat the
     force–velocity damping implicitly (stable at 1 ms even for the light feet at full activation).
     """
-    beta, omega, rho, V_max = C[0], C[1], C[2], C[3]
-    c_v0, c_v1, b_v, a_v0, a_v1, a_v2, k1 = C[4], C[5], C[6], C[7], C[8], C[9], C[10]
+    beta, omega, rho, V_max = C[_BETA], C[_OMEGA], C[_RHO], C[_V_MAX]
+    c_v0, c_v1, b_v, a_v0, a_v1, a_v2, k1 = C[_C_V0], C[_C_V1], C[_B_V], C[_A_V0], C[_A_V1], C[_A_V2], C[_K1]
     total = 0.0
     for i in range(length.shape[0]):
         ui = u[i]
@@ -122,7 +133,7 @@ def _muscle_step_py(length, velocity, u, act, P, C, alpha_up, alpha_down, force,
         else:
             ai += alpha_down * (ui - ai)
         act[i] = ai
-        inv_L = P[1, i]
+        inv_L = P[_INV_L_OPT, i]
         lnorm = length[i] * inv_L
         v = velocity[i] * inv_L
         lc = lnorm if lnorm > 1e-9 else 1e-9
@@ -148,13 +159,13 @@ def _muscle_step_py(length, velocity, u, act, P, C, alpha_up, alpha_down, force,
         if fv < 0.0:
             fv = 0.0
             dfv = 0.0
-        x = (lnorm - P[3, i]) / k1
+        x = (lnorm - P[_L_EQ, i]) / k1
         if x > 0.0:
             sp = x + math.log1p(math.exp(-x))
         else:
             sp = math.log1p(math.exp(x))
-        gain = P[0, i] * P[4, i] * ai * fl
-        f = gain * fv + P[0, i] * P[2, i] * sp
+        gain = P[_F_MAX, i] * P[_LAMBDA, i] * ai * fl
+        f = gain * fv + P[_F_MAX, i] * P[_K_STIFF, i] * sp
         force[i] = f
         total += f
         if bias.shape[0] > 0:
@@ -192,7 +203,14 @@ class MuscleModel:
         P = np.zeros((len(PARAMETER_NAMES), n))
         for i, name in enumerate(self.names):
             m = spec.muscle(name)
-            P[:, i] = (m.F_max, 1.0 / m.L_opt, m.k_stiff, m.l_eq, m.lam)
+            row = {
+                "F_max": m.F_max,
+                "L_opt": 1.0 / m.L_opt,
+                "k_stiff": m.k_stiff,
+                "l_eq": m.l_eq,
+                "lambda": m.lam,
+            }
+            P[:, i] = [row[k] for k in PARAMETER_NAMES]
         self.P = P
         self.dt = float(dt if dt is not None else spec.physics.timestep_s)
         self.u = np.zeros(n)
@@ -209,23 +227,32 @@ class MuscleModel:
     # parameters as named views (writable: changing them changes the model)
     @property
     def F_max(self) -> np.ndarray:
-        return self.P[0]
+        return self.P[_F_MAX]
 
     @property
     def L_opt(self) -> np.ndarray:
-        return 1.0 / self.P[1]
+        return 1.0 / self.P[_INV_L_OPT]
+
+    @property
+    def inv_L_opt(self) -> np.ndarray:
+        """1/L_opt, the row of :attr:`P` the kernel reads (a view: the sensors' ``lnorm`` use it)."""
+        return self.P[_INV_L_OPT]
 
     @property
     def k_stiff(self) -> np.ndarray:
-        return self.P[2]
+        return self.P[_K_STIFF]
 
     @property
     def l_eq(self) -> np.ndarray:
-        return self.P[3]
+        return self.P[_L_EQ]
 
     @property
     def lam(self) -> np.ndarray:
-        return self.P[4]
+        return self.P[_LAMBDA]
+
+    def constant(self, name: str) -> float:
+        """The current value of one of :data:`CONSTANT_NAMES` (as :meth:`set_constant` left it)."""
+        return float(self.C[CONSTANT_NAMES.index(name)])
 
     def index(self, names, where=None) -> np.ndarray:
         """Indices of muscle names (``"LH.IP"``) in the flat order; located did-you-mean errors
@@ -337,11 +364,15 @@ class MuscleModel:
         )
 
     def forces(self, length, velocity, activation) -> np.ndarray:
-        """Tension for given lengths (m), velocities (m/s) and activations, without state change."""
-        mm = self.spec.muscle_model
-        lnorm = np.asarray(length) * self.P[1]
-        v = np.asarray(velocity) * self.P[1]
-        fl = force_length(lnorm, mm.beta, mm.omega, mm.rho)
-        fv = force_velocity(v, lnorm, mm.V_max, mm.c_v0, mm.c_v1, mm.b_v, mm.a_v0, mm.a_v1, mm.a_v2)
-        fp = passive_force(lnorm, self.P[2], self.P[3], mm.k1)
-        return self.P[0] * (self.P[4] * np.clip(activation, 0, 1) * fl * fv + fp)
+        """Tension for given lengths (m), velocities (m/s) and activations, without state change;
+        with the current parameters and constants (:attr:`P`, :attr:`C`), as the kernel reads them."""
+        c = {name: float(x) for name, x in zip(CONSTANT_NAMES, self.C)}
+        inv_L = self.P[_INV_L_OPT]
+        lnorm = np.asarray(length) * inv_L
+        v = np.asarray(velocity) * inv_L
+        fl = force_length(lnorm, c["beta"], c["omega"], c["rho"])
+        fv = force_velocity(
+            v, lnorm, *(c[k] for k in ("V_max", "c_v0", "c_v1", "b_v", "a_v0", "a_v1", "a_v2"))
+        )
+        fp = passive_force(lnorm, self.k_stiff, self.l_eq, c["k1"])
+        return self.F_max * (self.lam * np.clip(activation, 0, 1) * fl * fv + fp)

@@ -34,7 +34,7 @@ from typing import Callable
 from ..core.errors import Diagnostic, SpecError, did_you_mean
 from ..core.yamlio import load_yaml
 
-__all__ = ["FileKind", "KINDS", "detect_kind", "check_file", "json_schema"]
+__all__ = ["FileKind", "KINDS", "detect_kind", "check_file", "json_schema", "body_override_text"]
 
 
 @dataclass(frozen=True)
@@ -62,10 +62,36 @@ def _network_check(p: Path):
                 severity="warning",
             )
         )
-    return (
-        f"{len(net.populations)} populations, {len(net.synapses)} synapses, {len(net.variables)} variables",
-        ws,
+    summary = (
+        f"{len(net.populations)} populations, {len(net.synapses)} synapses, {len(net.variables)} variables"
     )
+    over = body_override_text(net)
+    return (summary + (f"; {over}" if over else ""), ws)
+
+
+def body_override_text(net) -> str | None:
+    """What the network's ``body.muscles`` / ``body.muscle_model`` put in place of the body file's
+    values, in words (None when it sets none): the parameters it sets for every muscle — the body
+    file's values of those are not used —, those it sets for some, and the model constants."""
+    if not net.body_params:
+        return None
+    from ..body.spec import default_body_path, load_body
+    from ..couple.binding import body_overrides
+
+    path = Path(net.body_spec) if net.body_spec else default_body_path()
+    names = load_body(path).muscle_names()
+    over = body_overrides(net, names)
+    constants = list(dict.fromkeys(b.param for b in net.body_params if b.is_model_constant))
+    every = [p for p, k in over.items() if k == len(names) and p not in constants]
+    some = [f"{p} of {k}" for p, k in over.items() if 0 < k < len(names) and p not in constants]
+    parts = []
+    if every:
+        parts.append(f"{', '.join(every)} of all {len(names)} muscles")
+    if some:
+        parts.append(", ".join(some) + f" of {len(names)} muscles")
+    if constants:
+        parts.append(f"the muscle model's {', '.join(constants)}")
+    return f"body.muscles overrides {path.name}'s values: " + "; ".join(parts)
 
 
 def _tuning_check(p: Path):

@@ -10,7 +10,7 @@ import typer
 from ..core.errors import SpecError
 from ..core.paths import find_input
 from .args import echo_json
-from .kinds import KINDS
+from .kinds import KINDS, body_override_text
 
 _KIND_NAMES = ", ".join(KINDS)
 
@@ -122,6 +122,7 @@ def info(spec: Path, as_json: bool = typer.Option(False, "--json", help="machine
         "feedback_sensors": sorted(
             {i.sensor for f in net.feedback.values() for i in f.inputs if i.kind == "sensor"}
         ),
+        "body_overrides": body_override_text(net),
     }
     if as_json:
         echo_json(data)
@@ -158,6 +159,8 @@ def info(spec: Path, as_json: bool = typer.Option(False, "--json", help="machine
         f"free parameters (named variables): {c['total']['free_parameters']}; "
         f"models: {', '.join(data['models'])}"
     )
+    if data["body_overrides"]:
+        con.print(data["body_overrides"])
 
 
 def _has_pf_part(net) -> bool:

@@ -11,6 +11,7 @@ from typing import List, Optional
 import typer
 
 from ..analysis.rhythm import MIN_AMPLITUDE
+from ..body.task_options import TASK_OPTIONS
 from ..core import integrators
 from ..core.errors import SpecError
 from ..core.paths import find_input
@@ -25,7 +26,10 @@ from .args import (
 )
 from .loop_text import print_loop_summary
 
-__all__ = ["register"]
+__all__ = ["register", "TASK_HELP"]
+
+#: ``neurodsl run --task``'s help, from the one list of tasks (body/task_options.py:TASK_OPTIONS)
+TASK_HELP = ", ".join(list(TASK_OPTIONS)[:-1]) + f" or {list(TASK_OPTIONS)[-1]} (options: --opt KEY=VALUE)"
 
 
 def simulate(
@@ -56,18 +60,15 @@ def simulate(
     from ..core.outputs import claim
 
     with claim(out, "neurodsl simulate"):
-        try:
-            res = run(
-                spec,
-                duration=None if duration is None else duration * 1000.0,
-                dt=dt,
-                method=method,
-                substeps=count(substeps, "--substeps"),
-                variables=variables or None,
-                seed=seed,
-            )
-        except KeyError as e:
-            raise SpecError(str(e.args[0])) from None
+        res = run(
+            spec,
+            duration=None if duration is None else duration * 1000.0,
+            dt=dt,
+            method=method,
+            substeps=count(substeps, "--substeps"),
+            variables=variables or None,
+            seed=seed,
+        )
         res.save(out)
     typer.echo(
         f"simulated {res.t[-1] / 1000:.3g} s of {res.meta['network']} in {res.meta['wall_time_s']:.3g} s "
@@ -77,7 +78,7 @@ def simulate(
 
 def run(
     spec: Path,
-    task: str = typer.Option("suspended", help="suspended, flat, slope, step, lateral_step or pendulum"),
+    task: str = typer.Option("suspended", help=TASK_HELP),
     duration: str = typer.Option("10", help="simulated time: seconds, or with a unit ('2 s')"),
     out: Path = typer.Option(..., "--out", "-o", help="run directory to write"),
     opt: Optional[List[str]] = typer.Option(
@@ -176,18 +177,15 @@ def _closed_loop(spec, task, method, substeps, neural_dt, set_, variables_file, 
     sets = parse_sets(set_)
     values = {**(parse_sets(None, variables_file) if variables_file is not None else {}), **sets}
     ramps = dict(parse_ramp_option(r) for r in ramp or [])
-    try:
-        loop = ClosedLoop(
-            spec,
-            task=task,
-            method=method,
-            substeps=count(substeps, "--substeps"),
-            neural_dt_ms=milliseconds(neural_dt, "--neural-dt"),
-            variables=values or None,
-            **parse_opts(opt),
-        )
-    except KeyError as e:  # an unknown variable name (with its did-you-mean)
-        raise SpecError(str(e.args[0])) from None
+    loop = ClosedLoop(  # an unknown variable name is a SpecError with its did-you-mean
+        spec,
+        task=task,
+        method=method,
+        substeps=count(substeps, "--substeps"),
+        neural_dt_ms=milliseconds(neural_dt, "--neural-dt"),
+        variables=values or None,
+        **parse_opts(opt),
+    )
     dead = loop.unreached(list(sets) + list(ramps))
     if dead:
         raise SpecError("\n".join(f"--set/--ramp: {why}" for why in dead.values()))

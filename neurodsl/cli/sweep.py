@@ -180,11 +180,12 @@ def _compile(net, variable, set_, variables_file):
     fixed = parse_sets(set_, variables_file)
     if variable in fixed:
         raise SpecError(f"--set/--variables: '{variable}' is the swept variable")
-    try:
-        cn = compile_network(net, fixed or None)
-    except KeyError as e:
-        raise SpecError(f"--set/--variables: {e.args[0]}") from None
-    return cn, fixed
+    unknown = [k for k in fixed if k not in net.variables]
+    if unknown:
+        raise SpecError(
+            f"--set/--variables: unknown variable '{unknown[0]}'" + did_you_mean(unknown[0], net.variables)
+        )
+    return compile_network(net, fixed or None), fixed
 
 
 def _settings(checked, fixed, carry_state, method, substeps, neural_noise, seed):

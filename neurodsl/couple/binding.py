@@ -15,18 +15,16 @@ Every problem is reported at the spec's file and line, all of them at once where
 
 from __future__ import annotations
 
+import fnmatch
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from ..core.errors import Diagnostic, SpecError, did_you_mean
 from ..lang.expr import evaluate
+from ..lang.network import BodyBinding
 
-__all__ = ["SensorBinding", "bind_io", "BodyParams"]
-
-#: the pattern the language uses for a constant of the muscle model (``body.muscle_model``)
-MODEL_CONSTANT = "<model>"
+__all__ = ["SensorBinding", "bind_io", "BodyParams", "body_overrides"]
 
 
 @dataclass
@@ -112,7 +110,7 @@ class BodyParams:
     """
 
     def __init__(self, net, plant):
-        self.entries: list[tuple[str, str, Any]] = []  # (pattern or MODEL_CONSTANT, parameter, expression)
+        self.entries: list[BodyBinding] = []  # the spec's, in order (later ones override earlier)
         self._saved = None
         if not net.body_params:
             return
@@ -124,8 +122,9 @@ class BodyParams:
             )
         names = list(plant.muscle_names)
         diags = []
-        for pat, param, expr, where in net.body_params:
-            if pat != MODEL_CONSTANT and muscles.match(pat).size == 0:
+        for b in net.body_params:
+            pat, where = b.pattern, b.where
+            if not b.is_model_constant and muscles.match(pat).size == 0:
                 diags.append(
                     where.diag(
                         net.sources,
@@ -135,7 +134,7 @@ class BodyParams:
                     )
                 )
                 continue
-            self.entries.append((pat, param, expr))
+            self.entries.append(b)
         if diags:
             raise SpecError(diags)
         self.muscles = muscles
@@ -146,15 +145,15 @@ class BodyParams:
         every muscle it matches) — e.g. ``"*": {lambda: lam}`` before a ``"*.X": {lambda: lam_X}``
         for every muscle X."""
         out = []
-        for i, (pat, param, _) in enumerate(self.entries):
-            if pat == MODEL_CONSTANT:
+        for i, b in enumerate(self.entries):
+            if b.is_model_constant:
                 continue
-            left = set(self.muscles.match(pat).tolist())
+            left = set(self.muscles.match(b.pattern).tolist())
             over = []
             for j in range(i + 1, len(self.entries)):
-                p2, q2, _ = self.entries[j]
-                if p2 != MODEL_CONSTANT and q2 == param:
-                    hit = left & set(self.muscles.match(p2).tolist())
+                b2 = self.entries[j]
+                if not b2.is_model_constant and b2.param == b.param:
+                    hit = left & set(self.muscles.match(b2.pattern).tolist())
                     if hit:
                         over.append(j)
                         left -= hit
@@ -165,7 +164,7 @@ class BodyParams:
     def used_expressions(self) -> list:
         """The value expressions that reach the muscle model (entries not overwritten everywhere)."""
         dead = {i for i, _ in self.shadowed()}
-        return [e for i, (_, _, e) in enumerate(self.entries) if i not in dead]
+        return [b.expr for i, b in enumerate(self.entries) if i not in dead]
 
     def apply(self, variables: dict[str, float]) -> None:
         """Evaluate every value with ``variables`` and write it into the muscle model (in place)."""
@@ -173,9 +172,23 @@ class BodyParams:
             return
 
         self.muscles.restore_params(self._saved)
-        for pat, param, expr in self.entries:
-            value = float(evaluate(expr, variables))
-            if pat == MODEL_CONSTANT:
-                self.muscles.set_constant(param, value)  # shared by all muscles
+        for b in self.entries:
+            value = float(evaluate(b.expr, variables))
+            if b.is_model_constant:
+                self.muscles.set_constant(b.param, value)  # shared by all muscles
             else:
-                self.muscles.set_params(pat, **{param: value})
+                self.muscles.set_params(b.pattern, **{b.param: value})
+
+
+def body_overrides(net, muscle_names) -> dict[str, int]:
+    """Of the body file's per-muscle values, those the network's ``body.muscles`` replaces:
+    parameter → how many of ``muscle_names`` it sets (all of them: the body file's values of that
+    parameter are not used), plus the muscle model constants it sets (``body.muscle_model``) → 0."""
+    names = list(muscle_names)
+    covered: dict[str, set[str]] = {}
+    for b in net.body_params:
+        if b.is_model_constant:
+            covered.setdefault(b.param, set())
+        else:
+            covered.setdefault(b.param, set()).update(fnmatch.filter(names, b.pattern))
+    return {param: len(hit) for param, hit in covered.items()}

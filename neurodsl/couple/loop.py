@@ -141,18 +141,19 @@ class ClosedLoop:
         for n in names:
             if n in reached or n not in self.cn.net.variables:
                 continue
+            entries = self.body_params.entries
             shadows = [
-                (self.body_params.entries[i], [self.body_params.entries[j] for j in js])
+                (entries[i], [entries[j] for j in js])
                 for i, js in self.body_params.shadowed()
-                if n in free_symbols(self.body_params.entries[i][2])
+                if n in free_symbols(entries[i].expr)
             ]
             if shadows:
-                (pat, param, _), over = shadows[0]
-                names_over = sorted({s for _, _, e in over for s in free_symbols(e)} - {n})
+                b, over = shadows[0]
+                names_over = sorted({s for o in over for s in free_symbols(o.expr)} - {n})
                 out[n] = (
-                    f"'{n}' reaches nothing: body.muscles['{pat}'].{param} is overwritten for every "
+                    f"'{n}' reaches nothing: body.muscles['{b.pattern}'].{b.param} is overwritten for every "
                     "muscle by "
-                    + ", ".join(f"'{p}'" for p, _, _ in over[:4])
+                    + ", ".join(f"'{o.pattern}'" for o in over[:4])
                     + (" …" if len(over) > 4 else "")
                     + (
                         f" (set {', '.join(names_over[:6])}{' …' if len(names_over) > 6 else ''} instead)"

@@ -215,11 +215,12 @@ class ResolvedNetwork:
     noise: dict[str, Any] = field(default_factory=dict)  # population -> lang.noise.Noise
 
     def variable_values(self, overrides: dict[str, float] | None = None) -> dict[str, float]:
-        """Numeric value of every named variable (in dependency order), with ``overrides``."""
+        """Numeric value of every named variable (in dependency order), with ``overrides``; a name
+        the network does not have is a :class:`SpecError` (with its did-you-mean)."""
         overrides = dict(overrides or {})
         unknown = [k for k in overrides if k not in self.variables]
         if unknown:
-            raise KeyError(f"unknown variable '{unknown[0]}'" + did_you_mean(unknown[0], self.variables))
+            raise SpecError(f"unknown variable '{unknown[0]}'" + did_you_mean(unknown[0], self.variables))
         env: dict[str, float] = {}
         for name in variable_order(self.variables):
             env[name] = (

@@ -122,7 +122,7 @@ def _resolve(doc: Document, text: str, base: Path) -> TuneProblem:
     start = _start_values(spec, net, base, src, c)
     try:
         current = net.variable_values({**start, **fixed}) if not c.has_errors else net.variable_values({})
-    except (KeyError, SpecError) as e:  # pragma: no cover - reported above
+    except SpecError as e:  # pragma: no cover - reported above
         raise SpecError(str(e)) from None
     chosen = _choose(_parameter_entries(spec, src, c), net, fixed, current, src, c)
     check_fitness(spec, net, src, c)

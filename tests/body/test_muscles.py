@@ -110,3 +110,57 @@ def test_muscle_index_and_set_params(spec):
         mm.set_params("XX.*", F_max=1.0)
     with pytest.raises(SpecError, match="did you mean 'k_stiff'"):
         mm.set_params("*", k_stif=1.0)
+
+
+def test_forces_agree_with_the_kernel_after_set_constant_and_set_params(spec):
+    """forces() reads the model's current constants and rows, as the kernel does: after
+    set_constant("k1", …) and set_params the two still agree (forces() once read the body spec's
+    constants)."""
+    mm = MuscleModel(spec)
+    mm.set_constant("k1", 0.05)
+    mm.set_constant("V_max", -6.0)
+    mm.set_params("*.IP", k_stiff=0.7, l_eq=0.85, lam=1.3)
+    rng = np.random.default_rng(2)
+    L = mm.L_opt * rng.uniform(0.7, 1.4, mm.n)
+    V = mm.L_opt * rng.uniform(-6, 4, mm.n)
+    a = rng.uniform(0, 1, mm.n)
+    mm.set_excitation(a)
+    mm.step(L, V, np.zeros(mm.n))
+    assert mm.constant("k1") == 0.05
+    assert np.allclose(mm.force, mm.forces(L, V, a), rtol=1e-12, atol=1e-9)
+    plain = MuscleModel(spec)
+    assert not np.allclose(plain.forces(L, V, a), mm.forces(L, V, a))
+
+
+def test_the_rows_are_named_as_parameter_names_says(spec):
+    from neurodsl.body.muscles import PARAMETER_NAMES
+
+    mm = MuscleModel(spec)
+    for name, value in (("F_max", 123.0), ("k_stiff", 0.3), ("l_eq", 0.9), ("lambda", 1.7)):
+        mm.set_params("LH.IP", **{name: value})
+        assert mm.P[PARAMETER_NAMES.index(name), mm.index(["LH.IP"])[0]] == value
+    mm.set_params("LH.IP", L_opt=0.05)
+    assert mm.L_opt[mm.index(["LH.IP"])[0]] == pytest.approx(0.05)
+    assert mm.inv_L_opt.base is mm.P or mm.inv_L_opt.base is mm.P.base  # a view of P
+
+
+def test_the_language_sets_the_parameters_the_muscle_model_has():
+    """lang/schema's body.muscles Literal and body.muscle_model Literal are the muscle model's
+    NETWORK_PARAMETERS and NETWORK_CONSTANTS (the language may not import body: this holds them)."""
+    import typing
+
+    from neurodsl.body.muscles import CONSTANT_NAMES, NETWORK_CONSTANTS, NETWORK_PARAMETERS, PARAMETER_NAMES
+    from neurodsl.lang.schema import BodyBindingSpec
+
+    def literal(field):
+        """The keys a field's Literal allows (found by walking its annotation)."""
+        todo = [BodyBindingSpec.model_fields[field].annotation]
+        while todo:
+            ann = todo.pop(0)
+            if typing.get_origin(ann) is typing.Literal:
+                return set(typing.get_args(ann))
+            todo += list(typing.get_args(ann))
+        raise AssertionError(f"{field}: no Literal")
+
+    assert literal("muscles") == set(NETWORK_PARAMETERS) <= set(PARAMETER_NAMES)
+    assert literal("muscle_model") == set(NETWORK_CONSTANTS) <= set(CONSTANT_NAMES)

@@ -88,3 +88,29 @@ def test_validate_command_reports_kinds_and_schema_command_prints_json(tmp_path)
     assert r.returncode == 0 and json.loads(r.stdout)["title"]
     r = subprocess.run(exe + ["schema", "bdy"], capture_output=True, text=True)
     assert r.returncode == 2 and "did you mean 'body'" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_validate_and_info_say_what_body_muscles_overrides(tmp_path):
+    """A network's body.muscles replaces the body file's values: validate's summary and info say
+    which parameters for every muscle (the body file's values unused), which for some, and the
+    muscle model's constants; a network without body.muscles says nothing."""
+    from neurodsl.cli.kinds import body_override_text
+    from neurodsl.lang.resolve import load_network
+
+    p = tmp_path / "n.yaml"
+    # LH.* is 6 muscles, *.IP adds RH.IP: F_max of 7
+    p.write_text(
+        "neurodsl: 1\nvariables: {g: 1.2}\npopulations:\n  LH.A: {model: markin_rg}\n"
+        'body:\n  muscles:\n    "*": {lambda: g}\n    "LH.*": {F_max: 100}\n    "*.IP": {F_max: 50}\n'
+        "  muscle_model: {k1: 0.02}\n"
+    )
+    _, summary, _ = check_file(p)
+    text = body_override_text(load_network(p))
+    assert text in summary
+    assert "lambda of all 24 muscles" in text and "F_max of 7 of 24 muscles" in text and "k1" in text
+    r = subprocess.run(
+        [sys.executable, "-m", "neurodsl", "info", str(p), "--json"], capture_output=True, text=True
+    )
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["body_overrides"] == text
+    assert body_override_text(load_network(ROOT / "networks" / "markin2010_single_joint.yaml")) is None

@@ -313,3 +313,25 @@ def test_render_replays_a_run_directory(tmp_path):
         and "does not give its recorded trajectory" in r.stderr
         and not (out / "other.gif").exists()
     )
+
+
+def test_the_task_help_lists_every_task():
+    """`neurodsl run --task`'s help is made from body/task_options.py:TASK_OPTIONS, so a new task
+    shows up in it without an edit of the CLI."""
+    import re
+
+    from neurodsl.body.task_options import TASK_OPTIONS
+    from neurodsl.cli.run import TASK_HELP
+
+    assert all(t in TASK_HELP for t in TASK_OPTIONS)
+    r = subprocess.run(
+        [sys.executable, "-m", "neurodsl", "run", "--help"], capture_output=True, text=True, env=_wide()
+    )
+    text = re.sub(r"[\s│]+", " ", r.stdout)
+    assert r.returncode == 0 and all(t in text for t in TASK_OPTIONS), text
+
+
+def _wide():
+    import os
+
+    return {**os.environ, "COLUMNS": "200", "TERM": "dumb"}

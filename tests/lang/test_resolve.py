@@ -261,7 +261,7 @@ def test_variables_are_expressions_in_dependency_order(tmp_path):
     assert p.params["C"].dim == CAPACITANCE and value(net, p.params["C"].expr) == pytest.approx(20.0)
     assert value(net, p.params["g_NaP"].expr, a=4.0) == pytest.approx(13 / 2 + 4)
     assert value(net, p.init["V"].expr) == -52.0
-    with pytest.raises(KeyError) as ei:
+    with pytest.raises(SpecError) as ei:  # not a KeyError: the CLI reports it as it is
         net.variable_values({"bb": 1.0})
     assert "did you mean 'b'" in str(ei.value)
 
