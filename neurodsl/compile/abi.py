@@ -13,7 +13,9 @@ by :meth:`neurodsl.compile.compiled.CompiledNetwork._pack`), and every kernel ta
   - ``meta[FLOATS_AT:FLOATS_AT + 6]``: where each float section starts in ``FB``, then where the
     last one ends (cumulative offsets: section *i* is ``FB[meta[FLOATS_AT + i]:meta[FLOATS_AT + i + 1]]``);
   - ``meta[INTS_AT:INTS_AT + 15]``: the same for the int sections in ``IB``;
-  - ``meta[SIZES_AT:BATCH_AT]``: the scratch sizes :data:`SIZES` that ``unpack_work`` slices by;
+  - ``meta[SIZES_AT:BATCH_AT]``: the scratch sizes :data:`SIZES` that ``unpack_work`` slices by
+    (the scratch buffer's layout is :data:`WORK_SECTIONS`, from which both :func:`work_size` and
+    the text of ``unpack_work`` are made: :func:`work_views`);
   - ``meta[BATCH_AT]``: the batch size;
   - ``meta[FN_AT:FN_AT + 3]``: the addresses of the network's own functions (:data:`FUNCTIONS`,
     compiled per network from LLVM IR), which the shared kernels call
@@ -26,6 +28,12 @@ The kernel templates name these slots ``SLOT.<name>`` (see :data:`SLOTS`: ``P_LO
 ``SIZES_AT``, ``BATCH_AT``, ``FN_LO``/``FN_HI``, ``LAYOUT_AT``), and the generator writes them
 into the kernels as integer literals (:func:`neurodsl.compile.kernels.generic_source`). Changing
 the layout here changes the packer and the kernels together.
+
+The buffers have one owner, :class:`Packed` (``CompiledNetwork.packed``): what changes values in
+them after packing — a schedule's :class:`~neurodsl.compile.variables.VariableWriter`, the noise
+sampler's tables (:func:`neurodsl.compile.noise.install_tables`) — goes through its named writes
+(:meth:`Packed.write`, :meth:`Packed.write_ints`, :meth:`Packed.replace_tables`), never through
+the arrays' positions.
 """
 
 from __future__ import annotations
@@ -36,6 +44,9 @@ from types import MappingProxyType, SimpleNamespace
 import numpy as np
 
 __all__ = [
+    "Packed",
+    "WORK_SECTIONS",
+    "work_views",
     "BATCH_AT",
     "FLOATS_AT",
     "FN_AT",
@@ -74,6 +85,23 @@ INT_SECTIONS = (
 )
 #: scratch sizes: neurons, channels, states, feedback inputs, pathways, drives
 SIZES = ("N", "K", "S", "nu", "nf", "nd")
+#: the scratch buffer, in order: each view's name and its shape in :data:`SIZES` (a 2-D view for
+#: two of them); :func:`work_size` and ``kernels/runtime.py``'s ``unpack_work`` (:func:`work_views`)
+#: are made from it
+WORK_SECTIONS = (
+    ("out", ("N",)),
+    ("G", ("K", "N")),
+    ("dydt", ("S",)),
+    ("lin", ("S",)),
+    ("u", ("nu",)),
+    ("fbv", ("nf",)),
+    ("dv", ("nd",)),
+    ("k1", ("S",)),
+    ("k2", ("S",)),
+    ("k3", ("S",)),
+    ("k4", ("S",)),
+    ("ys", ("S",)),
+)
 #: per group in the layout: neuron count, first neuron, state offset, parameter offset
 LAYOUT_FIELDS = ("n", "nstart", "soff", "poff")
 #: the network's own functions whose addresses ``meta`` holds, in order (neurodsl.compile.codegen)
@@ -108,9 +136,24 @@ SLOT = SimpleNamespace(**SLOTS)
 
 
 def work_size(N: int, K: int, S: int, nu: int, nf: int, nd: int) -> int:
-    """Length of the scratch buffer ``unpack_work`` slices: out (N), G (K x N), dydt, lin (S each),
-    u (nu), fbv (nf), dv (nd), k1..k4, ys (S each)."""
-    return N + K * N + 7 * S + nu + nf + nd
+    """Length of the scratch buffer ``unpack_work`` slices (:data:`WORK_SECTIONS`)."""
+    sizes = dict(zip(SIZES, (N, K, S, nu, nf, nd)))
+    return sum(int(np.prod([sizes[d] for d in shape])) for _, shape in WORK_SECTIONS)
+
+
+def work_views(indent: str = "    ") -> str:
+    """The body of ``unpack_work`` (after its docstring) as the kernel template's text: the sizes
+    read from ``meta``, then one view per :data:`WORK_SECTIONS` entry, one after the other."""
+    lines = [f"{d} = meta[SLOT.{d.upper()}_AT]" for d in SIZES] + ["o = 0"]
+    last = len(WORK_SECTIONS) - 1
+    for i, (name, shape) in enumerate(WORK_SECTIONS):
+        size = " * ".join(shape)
+        view = f"WK[o:o + {size}]" + (f".reshape(({', '.join(shape)}))" if len(shape) > 1 else "")
+        lines.append(f"{name} = {view}")
+        if i < last:
+            lines.append(f"o += {size}")
+    lines.append(f"return ({', '.join(name for name, _ in WORK_SECTIONS)})")
+    return "".join(f"{indent}{ln}\n" for ln in lines)
 
 
 def pack(
@@ -143,3 +186,49 @@ def pack(
     )
     assert meta.shape[0] == LAYOUT_AT + len(layout)
     return FB, IB, meta
+
+
+class Packed:
+    """The packed buffers of a compiled network and their one owner: the kernels' arguments
+    (:attr:`args`: ``FB, IB, meta, tab_t, tab_v``), named writes into them, and the tables'
+    replacement.  Made by :meth:`pack`; the arrays themselves stay where they are (writers and the
+    compiled lock-step hold them), only :meth:`replace_tables` puts new tables in place."""
+
+    __slots__ = ("FB", "IB", "meta", "tab_t", "tab_v", "args")
+
+    def __init__(self, FB, IB, meta, tab_t, tab_v):
+        self.FB, self.IB, self.meta = FB, IB, meta
+        self.tab_t, self.tab_v = tab_t, tab_v
+        self.args = (FB, IB, meta, tab_t, tab_v)
+
+    @classmethod
+    def pack(cls, arrays, sizes, batch, layout, functions) -> "Packed":
+        """The buffers of :func:`pack`, with the tables ``arrays["tab_t"]``, ``arrays["tab_v"]``."""
+        FB, IB, meta = pack(arrays, sizes, batch, layout, functions)
+        return cls(FB, IB, meta, np.ascontiguousarray(arrays["tab_t"]), np.ascontiguousarray(arrays["tab_v"]))
+
+    def offset(self, section: str) -> int:
+        """Where a float section (:data:`FLOAT_SECTIONS`) starts in ``FB``."""
+        return int(self.meta[FLOATS_AT + FLOAT_SECTIONS.index(section)])
+
+    def write(self, section: str, index: tuple, value: float) -> None:
+        """One value: ``section`` a float section (``index`` = (member, entry)) or ``"tab_v"``
+        (``index`` = (member, table, point))."""
+        if section == "tab_v":
+            self.tab_v[index] = value
+            return
+        b, j = index
+        n = (int(self.meta[FLOATS_AT + FLOAT_SECTIONS.index(section) + 1]) - self.offset(section)) // int(
+            self.meta[BATCH_AT]
+        )
+        self.FB[self.offset(section) + b * n + j] = value
+
+    def write_ints(self, section: str, rows, values) -> None:
+        """Entries ``rows`` of an int section (:data:`INT_SECTIONS`), in place."""
+        at = int(self.meta[INTS_AT + INT_SECTIONS.index(section)])
+        self.IB[at + np.asarray(rows, dtype=np.int64)] = values
+
+    def replace_tables(self, tab_t: np.ndarray, tab_v: np.ndarray) -> None:
+        """New tables (longer ones: the noise paths); ``FB``, ``IB`` and ``meta`` are kept."""
+        self.tab_t, self.tab_v = tab_t, tab_v
+        self.args = (self.FB, self.IB, self.meta, tab_t, tab_v)

@@ -50,18 +50,24 @@ class CompiledNetwork:
     kernels: object  # the shared kernel module (advance, run, couple_step, rhs_member, outputs_member)
     code: NetworkCode  # the network's own functions, whose addresses the packed meta carries
     batch: int = 1
-    # expressions re-evaluated by set_variables
-    _param_exprs: list[Expr] = field(default_factory=list)
-    _init_exprs: list[Expr] = field(default_factory=list)
-    _w_exprs: list[Expr] = field(default_factory=list)
-    _dg_exprs: list[Expr] = field(default_factory=list)
-    _tab_exprs: list[list[Expr]] = field(default_factory=list)
-    _fp_exprs: list[Expr] = field(default_factory=list)
-    _fw_exprs: list[Expr] = field(default_factory=list)
+    #: the expressions re-evaluated by set_variables, by the array they fill: the float sections of
+    #: the packed buffer (abi.FLOAT_SECTIONS: "P", "W", "DG", "FP", "FW"), the initial state "y0"
+    #: and the tables' values "tab_v" (a list of expressions per table)
+    exprs: dict[str, list] = field(default_factory=dict)
     arrays: dict = field(default_factory=dict)
     variables: list[dict[str, float]] = field(default_factory=list)
     noise: list = field(default_factory=list)  # lang.noise.Noise per noisy population, in table order
     noise_tables: list[int] = field(default_factory=list)  # their table rows
+    #: the packed buffers (their one owner, abi.Packed; made by set_variables)
+    packed: abi.Packed | None = field(default=None, repr=False)
+    #: length of the kernels' scratch buffer (abi.work_size)
+    work_size: int = 0
+
+    @property
+    def net_args(self) -> tuple:
+        """The kernels' network arguments ``(FB, IB, meta, tab_t, tab_v)`` (read only: write through
+        :attr:`packed`)."""
+        return self.packed.args
 
     # ---------------------------------------------------------------------------- basics
     @property
@@ -107,15 +113,11 @@ class CompiledNetwork:
                         out[b, j] = float(evaluate(e, envs[b]))
             return out
 
-        A["P"] = ev(self._param_exprs)
-        A["y0"] = ev(self._init_exprs)
-        A["W"] = ev(self._w_exprs)
-        A["DG"] = ev(self._dg_exprs)
-        A["FP"] = ev(self._fp_exprs)
-        A["FW"] = ev(self._fw_exprs)
+        for k in (*abi.FLOAT_SECTIONS, "y0"):
+            A[k] = ev(self.exprs[k])
         kmax = A["tab_t"].shape[1]
-        tab_v = np.zeros((B, len(self._tab_exprs), kmax))
-        for j, row in enumerate(self._tab_exprs):
+        tab_v = np.zeros((B, len(self.exprs["tab_v"]), kmax))
+        for j, row in enumerate(self.exprs["tab_v"]):
             tab_v[:, j, : len(row)] = ev(row)
         A["tab_v"] = tab_v
         bad = [
@@ -140,9 +142,8 @@ class CompiledNetwork:
         nu = len(A["u_tab"])
         nf = max(1, len(self.pathway_names))
         nd = max(1, len(A["drv_tab"]))
-        FB, IB, meta = abi.pack(A, (N, K, S, nu, nf, nd), self.batch, A["layout"], self.code.addresses)
+        self.packed = abi.Packed.pack(A, (N, K, S, nu, nf, nd), self.batch, A["layout"], self.code.addresses)
         self.work_size = abi.work_size(N, K, S, nu, nf, nd)
-        self.net_args = (FB, IB, meta, np.ascontiguousarray(A["tab_t"]), np.ascontiguousarray(A["tab_v"]))
 
     # ---------------------------------------------------------------------------- noise
     def sample_noise(self, t0: float, dt: float, nsteps: int, seed: int, h: float) -> None:

@@ -25,7 +25,6 @@ import math
 import numpy as np
 
 from ..core import integrators
-from . import abi
 
 __all__ = [
     "check_noise_method",
@@ -138,7 +137,7 @@ class NoiseStream:
     def ensure(self, t_end_ms: float) -> None:
         """Sample (and install) the path up to at least ``t_end_ms`` and one grid point beyond."""
         need = int(math.ceil(t_end_ms / self.dt)) + 2
-        if self.v.shape[2] >= need and self.cn.net_args[4] is self._installed:
+        if self.v.shape[2] >= need and self.cn.packed.tab_v is self._installed:
             return  # (new variables repack the network's tables: then the path goes in again)
         noise, P = self.cn.noise, len(self.cn.noise)
         while self.v.shape[2] < need:
@@ -153,7 +152,7 @@ class NoiseStream:
             self.t = np.concatenate([self.t, _times(noise, 0.0, self.dt, k0, self.CHUNK, self.h)], axis=1)
             self.v = np.concatenate([self.v, v], axis=2)
         install_tables(self.cn, self.t, self.v, _hold(noise))
-        self._installed = self.cn.net_args[4]
+        self._installed = self.cn.packed.tab_v
 
 
 def install_tables(cn, t: np.ndarray, v: np.ndarray, hold: np.ndarray) -> None:
@@ -161,7 +160,8 @@ def install_tables(cn, t: np.ndarray, v: np.ndarray, hold: np.ndarray) -> None:
     ones it has: the other tables copied as they are now (values a schedule has written included),
     the packed buffers kept (their table lengths and hold flags written in place), so that what
     holds them (a schedule's writer, the lock-step) stays valid."""
-    FB, IB, meta, T, V = cn.net_args
+    packed = cn.packed
+    T, V = packed.tab_t, packed.tab_v
     rows = np.asarray(cn.noise_tables, dtype=np.int64)
     kmax = max(T.shape[1], t.shape[1])
     tab_t = np.full((T.shape[0], kmax), np.inf)
@@ -170,7 +170,6 @@ def install_tables(cn, t: np.ndarray, v: np.ndarray, hold: np.ndarray) -> None:
     tab_v = np.zeros((V.shape[0], V.shape[1], kmax))
     tab_v[:, :, : V.shape[2]] = V
     tab_v[:, rows, : t.shape[1]] = v
-    for name, vals in (("tab_n", t.shape[1]), ("tab_hold", hold)):
-        at = int(meta[abi.INTS_AT + abi.INT_SECTIONS.index(name)])
-        IB[at + rows] = vals
-    cn.net_args = (FB, IB, meta, tab_t, tab_v)
+    packed.write_ints("tab_n", rows, t.shape[1])
+    packed.write_ints("tab_hold", rows, hold)
+    packed.replace_tables(tab_t, tab_v)

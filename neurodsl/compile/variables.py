@@ -21,15 +21,9 @@ __all__ = ["reached_variables", "dependents", "closure", "VariableWriter"]
 
 
 def _sections(cn):
-    """(FB section index or None, expressions) of every evaluated array except the tables."""
-    return [
-        (abi.FLOAT_SECTIONS.index("P"), cn._param_exprs),
-        (abi.FLOAT_SECTIONS.index("W"), cn._w_exprs),
-        (abi.FLOAT_SECTIONS.index("DG"), cn._dg_exprs),
-        (abi.FLOAT_SECTIONS.index("FP"), cn._fp_exprs),
-        (abi.FLOAT_SECTIONS.index("FW"), cn._fw_exprs),
-        (None, cn._init_exprs),
-    ]
+    """(float section of the packed buffer or None, expressions) of every evaluated array except
+    the tables (``cn.exprs`` is keyed by the buffer's section names)."""
+    return [(k, cn.exprs[k]) for k in abi.FLOAT_SECTIONS] + [(None, cn.exprs["y0"])]
 
 
 def dependents(net, names) -> set[str]:
@@ -63,7 +57,7 @@ def reached_variables(cn) -> set[str]:
     for _, exprs in _sections(cn):
         for e in exprs:
             used |= free_symbols(e)
-    for row in cn._tab_exprs:
+    for row in cn.exprs["tab_v"]:
         for e in row:
             used |= free_symbols(e)
     return closure(cn.net, {s for s in used if s in cn.net.variables})
@@ -82,27 +76,25 @@ class VariableWriter:
         self.cn = cn
         self.base = dict(base or {})
         affected = dependents(cn.net, names)
-        meta = cn.net_args[2]
-        self.entries = []  # (which buffer: "FB" or "tab", index (flat, or (table, point)), expression)
+        self.entries = []  # (the packed buffer's section, index in it, expression)
         for sec, exprs in _sections(cn):
             if sec is None:
                 continue  # initial states: a schedule changes the run, not where it starts
-            start = int(meta[abi.FLOATS_AT + sec])
             for j, e in enumerate(exprs):
                 if not isinstance(e, Num) and free_symbols(e) & affected:
-                    self.entries.append(("FB", start + j, e))
-        for j, row in enumerate(cn._tab_exprs):
+                    self.entries.append((sec, (0, j), e))
+        for j, row in enumerate(cn.exprs["tab_v"]):
             for k, e in enumerate(row):
                 if not isinstance(e, Num) and free_symbols(e) & affected:
-                    self.entries.append(("tab", (0, j, k), e))
+                    self.entries.append(("tab_v", (0, j, k), e))
         self.names = list(names)
 
     def __call__(self, values: Mapping[str, float]) -> dict[str, float]:
         """Set ``values`` (of some of :attr:`names`); returns the network's variable values now."""
         env = self.cn.net.variable_values({**self.base, **values})
         self.base.update(values)
-        FB, tab_v = self.cn.net_args[0], self.cn.net_args[4]  # read now: noise tables may have been replaced
-        for which, i, e in self.entries:
-            (FB if which == "FB" else tab_v)[i] = float(evaluate(e, env))
+        write = self.cn.packed.write  # the tables now: the noise sampler may have replaced them
+        for section, i, e in self.entries:
+            write(section, i, float(evaluate(e, env)))
         self.cn.variables[0] = env
         return env

@@ -15,7 +15,10 @@ in the packed buffer (``calls.py``), so the same compiled module serves every ne
    body, so the compiled ``step_member`` is one function with the methods inlined (the step
    functions take exactly the names of ``step_member``'s locals and may not rebind them);
 3. ``steps.py`` goes in place of ``runtime.py``'s :data:`STEPS_HERE` line;
-4. ``SLOT.<name>`` (:data:`neurodsl.compile.abi.SLOTS`) and ``METHOD.<name>`` (the ids of
+4. the :data:`WORK_VIEWS` line of ``runtime.py``'s ``unpack_work`` becomes the views of the scratch
+   buffer, one per :data:`neurodsl.compile.abi.WORK_SECTIONS` entry (:func:`~neurodsl.compile.abi.work_views`:
+   the layout whose size :func:`~neurodsl.compile.abi.work_size` gives);
+5. ``SLOT.<name>`` (:data:`neurodsl.compile.abi.SLOTS`) and ``METHOD.<name>`` (the ids of
    :mod:`neurodsl.core.integrators`) become integer literals: with literal offsets numba drops
    bounds wrap-around and the code does not depend on a table read at run time.
 
@@ -34,15 +37,17 @@ from functools import lru_cache
 from pathlib import Path
 
 from ...core.integrators import INTEGRATORS
-from ..abi import FUNCTIONS, SLOTS
+from ..abi import FUNCTIONS, SLOTS, work_views
 from ..loader import load_kernels
 
-__all__ = ["KERNEL_SOURCE", "STEPS_HERE", "generic_source", "shared"]
+__all__ = ["KERNEL_SOURCE", "STEPS_HERE", "WORK_VIEWS", "generic_source", "shared"]
 
 #: the line after which a template's text is emitted
 KERNEL_SOURCE = "# ---- kernel source: everything below is emitted into every generated kernel module ----"
 #: the line of ``runtime.py`` that the emitted text of ``steps.py`` replaces
 STEPS_HERE = "# ---- steps.py is emitted here: _phi and step_member, the integrators ----"
+#: the line of ``runtime.py``'s ``unpack_work`` that the scratch buffer's views replace
+WORK_VIEWS = "    WORK_VIEWS  # the views of abi.WORK_SECTIONS, written here by the generator (abi.work_views)\n"
 
 _DIR = Path(__file__).parent
 _STEP = "step_"
@@ -73,6 +78,9 @@ def _prelude() -> str:
 def generic_source() -> str:
     """The text of the shared kernel module."""
     runtime = _emitted("runtime.py", (_DIR / "runtime.py").read_text())
+    if runtime.count(WORK_VIEWS) != 1:
+        raise ValueError(f"kernels/runtime.py: needs the line {WORK_VIEWS.strip()!r} once, in unpack_work")
+    runtime = runtime.replace(WORK_VIEWS, work_views())
     steps = _emitted("steps.py", _inline_steps((_DIR / "steps.py").read_text()))
     splice = STEPS_HERE + "\n\n\n"
     if runtime.count(splice) != 1:

@@ -120,37 +120,7 @@ def unpack_net(FB, IB, meta, tab_t, tab_v):
 @njit(cache=True, error_model='numpy', _nrt=False)
 def unpack_work(WK, meta):
     """Scratch arrays as views of one buffer: sizes N, K, S, nu, nf, nd in meta[SLOT.SIZES_AT:SLOT.BATCH_AT] (meta[SLOT.BATCH_AT]: batch)."""
-    N = meta[SLOT.N_AT]
-    K = meta[SLOT.K_AT]
-    S = meta[SLOT.S_AT]
-    nu = meta[SLOT.NU_AT]
-    nf = meta[SLOT.NF_AT]
-    nd = meta[SLOT.ND_AT]
-    o = 0
-    out = WK[o:o + N]
-    o += N
-    G = WK[o:o + K * N].reshape((K, N))
-    o += K * N
-    dydt = WK[o:o + S]
-    o += S
-    lin = WK[o:o + S]
-    o += S
-    u = WK[o:o + nu]
-    o += nu
-    fbv = WK[o:o + nf]
-    o += nf
-    dv = WK[o:o + nd]
-    o += nd
-    k1 = WK[o:o + S]
-    o += S
-    k2 = WK[o:o + S]
-    o += S
-    k3 = WK[o:o + S]
-    o += S
-    k4 = WK[o:o + S]
-    o += S
-    ys = WK[o:o + S]
-    return (out, G, dydt, lin, u, fbv, dv, k1, k2, k3, k4, ys)
+    WORK_VIEWS  # the views of abi.WORK_SECTIONS, written here by the generator (abi.work_views)
 
 
 @njit(cache=True, error_model='numpy', _nrt=False)
