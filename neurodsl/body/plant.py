@@ -97,22 +97,29 @@ def missing_members(obj: Any) -> list[str]:
 @dataclass(frozen=True)
 class LockstepBinding:
     """Everything the compiled lock-step (:mod:`neurodsl.couple.lockstep`) needs from a body,
-    published by the body (:meth:`neurodsl.body.core.CatCore.lockstep_binding`).
+    published by the body (:meth:`neurodsl.body.core.CatCore.lockstep_binding`), by name: the
+    coupler packs them into the generated function's arguments (its slot tables).
 
-    The generated function takes a flat argument list (fast to call); :meth:`arguments` gives the
-    body's part of it in the order the generated signature lists them, from ``m_adr`` to ``dt_s``.
-    The arrays are live views: the compiled code reads and writes them in place.  After a call the
-    coupler hands back what the compiled code changed with :meth:`settle`.
-
-    ``live`` returns ``(warnings counted so far, released 0/1, simulated time s)`` at call time;
-    ``settle(released, failed_force_sum)`` stores the release state and, when the call stopped at a
-    body failure, its force sum (then it raises the body's located :class:`NumericError`).
+    The arrays are live views: the compiled code reads and writes them in place.  ``live`` returns
+    ``(warnings counted so far, released 0/1, simulated time s)`` at call time; after a call the
+    coupler hands back what the compiled code changed with ``settle(released, failed_force_sum)``,
+    which stores the release state and, when the call stopped at a body failure, its force sum
+    (then it raises the body's located :class:`NumericError`).
     """
 
-    #: MuJoCo model and data addresses, ``sensordata``, the sensors' first address, numbers of
-    #: joints, muscles and feet, 1/L_opt, tendon lengths and velocities, controls, actuator bias,
-    #: the first muscle actuator (the order of ``m_adr`` … ``act0`` in the generated signature)
-    kernel_args: tuple
+    model_address: int  # of the mujoco.MjModel
+    data_address: int  # of the mujoco.MjData
+    sensordata: np.ndarray  # MjData.sensordata (a live view)
+    sensor_adr: int  # the first of the body's sensors in it
+    n_joints: int
+    n_muscles: int
+    n_feet: int
+    inv_L_opt: np.ndarray  # 1/L_opt per muscle (a view of params: the sensors' lnorm)
+    ten_length: np.ndarray  # the muscles' tendon lengths (a live view)
+    ten_velocity: np.ndarray
+    ctrl: np.ndarray  # the muscles' actuator controls
+    bias: np.ndarray  # the actuators' bias parameters (the velocity damping)
+    act0: int  # the first muscle actuator
     excitation: np.ndarray  # u, one per muscle
     activation: np.ndarray
     params: np.ndarray  # MuscleModel.P (rows: muscles.PARAMETER_NAMES)
@@ -127,24 +134,3 @@ class LockstepBinding:
     dt: float  # physics step, s
     live: Callable[[], tuple[int, int, float]] = field(repr=False)
     settle: Callable[[bool, "float | None"], None] = field(repr=False)
-
-    def arguments(self) -> tuple[Any, ...]:
-        """The body's arguments of the generated lock-step, ``m_adr`` … ``dt_s``, in order."""
-        warn_total, released, t = self.live()
-        return (
-            *self.kernel_args,
-            self.activation,
-            self.params,
-            self.constants,
-            self.alpha_up,
-            self.alpha_down,
-            self.force,
-            self.warnings,
-            warn_total,
-            self.eq_active,
-            self.eq_hold,
-            released,
-            self.release_time,
-            t,
-            self.dt,
-        )

@@ -270,14 +270,14 @@ def replay_run(run_dir: Path, out: Path, camera: str = "cat/track", fps: float =
     loop.reset(
         seed=m.get("seed", 0), noise=m.get("noise_rad", 0.0), neural_noise_mV=m.get("neural_noise_mV", 0.0)
     )
-    rec = Recorder(loop.cat.model, camera=camera, stream_to=out, fps=fps)
+    rec = Recorder(loop.plant.model, camera=camera, stream_to=out, fps=fps)
     try:
         loop.run(float(m["duration_s"]), record_every=33, frame=rec.frame, frame_every=33)
     finally:
         rec.close()
-    now = loop.cat.read_sensors(np.empty(loop.cat.n_sensors))
-    x_end = float(now[list(loop.cat.sensor_names).index("torso.x")])
-    if abs(loop.cat.time - float(r.t[-1])) > 1e-9 or not np.isclose(
+    now = loop.plant.read_sensors(np.empty(loop.plant.n_sensors))
+    x_end = float(now[list(loop.plant.sensor_names).index("torso.x")])
+    if abs(loop.plant.time - float(r.t[-1])) > 1e-9 or not np.isclose(
         x_end, float(r.sensor("torso.x")[-1]), atol=1e-4
     ):
         out.unlink(missing_ok=True)

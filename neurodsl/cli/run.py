@@ -202,10 +202,10 @@ def _video(loop, video, camera: str, video_duration):
         return
     from ..body.render import Recorder
 
-    rec = Recorder(loop.cat.model, camera=camera, stream_to=video, fps=30)
+    rec = Recorder(loop.plant.model, camera=camera, stream_to=video, fps=30)
     frame = rec.frame
     if video_duration is not None:
-        t_end = loop.cat.data.time + float(video_duration) + 1e-9
+        t_end = loop.plant.data.time + float(video_duration) + 1e-9
 
         def frame(data, _f=rec.frame):  # the first SECONDS only
             if data.time <= t_end:

@@ -108,7 +108,7 @@ class ContactWatch:
             return
         import mujoco
 
-        m, d = loop.cat.model, loop.cat.data
+        m, d = loop.plant.model, loop.plant.data
         for i in range(d.ncon):
             c = d.contact[i]
             g1, g2 = int(c.geom1), int(c.geom2)

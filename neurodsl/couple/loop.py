@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 import time as _time
+import warnings
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
@@ -32,13 +33,14 @@ from ..body.fall import FallCriterion
 from ..compile.noise import NoiseStream, check_noise_method
 from ..compile.variables import closure, reached_variables
 from ..core import integrators
-from ..core.errors import NumericError, SpecError
+from ..core.errors import SpecError
 from ..integrate.results import LoopResult, package_versions, resolved_spec
 from ..lang.expr import free_symbols
 from .binding import BodyParams, bind_io
 from .hooks import ScheduleHook, run_hooks
 from .parts import compiled_network, make_plant, neural_substeps, variable_values
 from .recording import FallWatch, Recording, progress_bar
+from .state import LoopState, LoopWiring
 from .steppers import CompiledStepper, make_stepper
 
 __all__ = ["ClosedLoop", "LoopResult"]
@@ -88,34 +90,70 @@ class ClosedLoop:
         if problem is not None:
             raise SpecError(problem)
         self.method_name = method
-        self.cat = make_plant(body, task, net, task_params)
-        self.body_params = BodyParams(net, self.cat)
+        self.plant = make_plant(body, task, net, task_params)
+        self.body_params = BodyParams(net, self.plant)
         self.body_params.apply(self.cn.variables[0])
         self.task_name = task
         self.task_params = dict(task_params)
-        self.dt_ms = self.cat.dt * 1000.0
-        self.substeps = neural_substeps(
-            net.simulation.substeps if substeps is None else substeps, self.dt_ms, neural_dt_ms
+        dt_ms = self.plant.dt * 1000.0
+        substeps = neural_substeps(
+            net.simulation.substeps if substeps is None else substeps, dt_ms, neural_dt_ms
         )
-        self.h = self.dt_ms / self.substeps
-        self.mn_index, sensors = bind_io(net, self.cn, self.cat, self.dt_ms)
-        self.undriven = [m for m, k in zip(self.cat.muscle_names, self.mn_index) if k < 0]
-        self.sensor_idx, self.scale, self.delay = sensors.index, sensors.scale, sensors.delay
-        self.max_delay = sensors.max_delay
-        self._buf = np.zeros((self.max_delay + 1, max(1, len(self.cn.sensors))))  # sensor delay ring
-        self._sens = np.empty(self.cat.n_sensors)
-        self._cidx = np.concatenate([np.asarray(self.sensor_idx, dtype=np.int64), self.mn_index]).astype(
-            np.int64
+        mn_index, sensors = bind_io(net, self.cn, self.plant, dt_ms)
+        self.undriven = [m for m, k in zip(self.plant.muscle_names, mn_index) if k < 0]
+        self.wiring = LoopWiring(
+            cn=self.cn,
+            plant=self.plant,
+            method=self.method,
+            h=dt_ms / substeps,
+            substeps=substeps,
+            dt_ms=dt_ms,
+            sensor_idx=sensors.index,
+            scale=sensors.scale,
+            delay=sensors.delay,
+            mn_index=mn_index,
+            cidx=np.concatenate([np.asarray(sensors.index, dtype=np.int64), mn_index]).astype(np.int64),
         )
-        self.ext = self.cn.zero_external()
-        self.work = self.cn.make_work()
-        self.status = np.full(1, -1, dtype=np.int64)
-        self.out = self.work[
-            : self.cn.n_neurons
-        ]  # a view: the kernels leave the outputs at the start of the work buffer
-        self.u = np.zeros(len(self.cat.muscle_names))
-        self._stepper = make_stepper(self, compiled)
+        self.state = LoopState.allocate(self.wiring)
+        self._noise = None
+        self._stepper = make_stepper(self.wiring, compiled)
         self.reset()
+
+    # the wiring and the state, by the names the loop has always had
+    @property
+    def cat(self):
+        """The plant (deprecated name: use :attr:`plant`)."""
+        warnings.warn("ClosedLoop.cat is now ClosedLoop.plant", DeprecationWarning, stacklevel=2)
+        return self.plant
+
+    @property
+    def dt_ms(self) -> float:
+        return self.wiring.dt_ms
+
+    @property
+    def substeps(self) -> int:
+        return self.wiring.substeps
+
+    @property
+    def h(self) -> float:
+        return self.wiring.h
+
+    @property
+    def max_delay(self) -> int:
+        return self.wiring.max_delay
+
+    @property
+    def Y(self) -> np.ndarray:
+        """The network state, shape (1, n_state) (the loop's :class:`~.state.LoopState`)."""
+        return self.state.Y
+
+    @property
+    def t_ms(self) -> float:
+        return self.state.t_ms
+
+    @property
+    def ext(self) -> np.ndarray:
+        return self.state.ext
 
     @property
     def compiled(self) -> bool:
@@ -177,58 +215,39 @@ class ClosedLoop:
         neural_noise_mV: float = 0.0,
     ) -> None:
         """Back to t = 0: body at the task's start (optionally perturbed), network at its initial state."""
-        self.cat.reset(seed=seed, posture=dict(posture) if posture else None, noise=noise)
-        self.Y = self.cn.initial_state()
+        self.plant.reset(seed=seed, posture=dict(posture) if posture else None, noise=noise)
+        st = self.state
+        st.Y = self.cn.initial_state()
         if neural_noise_mV:
             rng = np.random.default_rng(None if seed is None else seed + 1)
             for i, name in enumerate(self.cn.state_names):
                 if name.endswith(".V"):
-                    self.Y[0, i] += rng.normal(0.0, neural_noise_mV)
-        self.t_ms = 0.0
-        self._buf[:] = 0.0
-        self._k = 0
+                    st.Y[0, i] += rng.normal(0.0, neural_noise_mV)
+        st.t_ms = 0.0
+        st.ring[:] = 0.0
+        st.k = 0
         self._noise = None
         if self.cn.noise:  # the network's noise currents, sampled ahead as the run goes (compile.noise)
             self._noise = NoiseStream(self.cn, 0 if seed is None else seed, self.dt_ms, self.h)
-        self._read_sensors()
+        st.read_sensors(self.plant)
 
     def step(self, n: int = 1) -> None:
         """``n`` lock-step physics steps (sensors are read at the start of each)."""
         self._noise_until(n)
-        self._stepper.step(n)
+        self._stepper.step(self.state, n)
 
     def _noise_until(self, n: int) -> None:
         """The noise currents sampled for the next ``n`` steps."""
         if self._noise is not None:
-            self._noise.ensure(self.t_ms + n * self.dt_ms)
-
-    def _read_sensors(self) -> None:
-        """Read the sensors into the loop's buffer; the next step uses this read-out."""
-        self.cat.read_sensors(self._sens)
-        self._sens_fresh = self.cat.time
-
-    def _take_fresh(self) -> bool:
-        """True (once) when the sensors were read at this very state by run() or reset() and the
-        plant has not moved since, so the next step need not read them again."""
-        fresh = self._sens_fresh is not None and self._sens_fresh == self.cat.time
-        self._sens_fresh = None
-        return fresh
-
-    def _raise_nonfinite(self) -> None:
-        i = int(self.status[0])
-        raise NumericError(
-            f"network state '{self.cn.state_names[i]}' became non-finite at t = {self.t_ms / 1000:.3f} s",
-            time_ms=self.t_ms,
-            variable=self.cn.state_names[i],
-        )
+            self._noise.ensure(self.state.t_ms + n * self.dt_ms)
 
     def current_outputs(self, out: np.ndarray | None = None) -> np.ndarray:
         """The output of every population at the current state (index ``self.cn.index[name]``), as
         :meth:`run` records them; into ``out`` if given, else a fresh array."""
         if out is None:
-            out = np.empty_like(self.out)
+            out = np.empty_like(self.state.out)
         FB, IB, meta = self.cn.net_args[:3]
-        self.cn.kernels.outputs_member(self.t_ms, self.Y[0], 0, FB, IB, meta, out)
+        self.cn.kernels.outputs_member(self.state.t_ms, self.state.Y[0], 0, FB, IB, meta, out)
         return out
 
     def record(
@@ -256,10 +275,11 @@ class ClosedLoop:
         ``hooks`` (:mod:`neurodsl.couple.hooks`) at the steps it asks for.
         """
         pops = list(self.cn.net.populations) if pops is None else list(pops)
-        rec = Recording.allocate(n_steps, every, [self.cn.index[p] for p in pops], self.cat.n_sensors, dtype)
-        self._read_sensors()
-        rec.add(self.t_ms / 1000.0, self.current_outputs(self.out), self._sens)
-        watch = None if fall is None else FallWatch(fall, list(self.cat.sensor_names))
+        st, plant = self.state, self.plant
+        rec = Recording.allocate(n_steps, every, [self.cn.index[p] for p in pops], plant.n_sensors, dtype)
+        st.read_sensors(plant)
+        rec.add(st.t_ms / 1000.0, self.current_outputs(st.out), st.sens)
+        watch = None if fall is None else FallWatch(fall, list(plant.sensor_names))
         if watch is not None:
             watch.arm(rec)
         checking = until is not None or (watch is not None and not watch.in_loop)
@@ -276,11 +296,11 @@ class ClosedLoop:
                 if stop is not None:
                     k = min(k, stop - done)
             self._noise_until(k)
-            n_done, fallen = self._stepper.step(k, rec)
+            n_done, fallen = self._stepper.step(st, k, rec)
             done += n_done
             run_hooks(self, hooks, done)
             if frame is not None and done % frame_every == 0:
-                frame(self.cat.data)
+                frame(plant.data)
             if progress is not None:
                 progress(done)
             if fallen:
@@ -350,7 +370,7 @@ class ClosedLoop:
             rec.t[:r],
             list(self.cn.net.populations),
             rec.outputs[:r],
-            list(self.cat.sensor_names),
+            list(self.plant.sensor_names),
             rec.sensors[:r],
             meta,
         )
@@ -368,9 +388,9 @@ class ClosedLoop:
             "network": self.cn.net.name,
             "task": self.task_name,
             "task_params": self.task_params,
-            "body": str(self.cat.name),
-            "body_mass_kg": self.cat.mass,
-            "muscles": list(self.cat.muscle_names),
+            "body": str(self.plant.name),
+            "body_mass_kg": self.plant.mass,
+            "muscles": list(self.plant.muscle_names),
             "duration_s": duration,
             "physics_dt_ms": self.dt_ms,
             "method": self.method_name,

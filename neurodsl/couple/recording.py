@@ -64,20 +64,6 @@ class Recording:
         self.outputs[r], self.sensors[r], self.t[r] = out[self.pop_idx], sensors, t_s
         self.rows = r + 1
 
-    def lockstep_args(self) -> tuple:
-        """The recording arguments of the generated lock-step, ``rec_every`` … ``fall_height``."""
-        return (
-            self.every,
-            self.steps,
-            self.rows,
-            self.pop_idx,
-            self.outputs,
-            self.sensors,
-            self.t,
-            self.z_idx,
-            self.floor,
-        )
-
 
 class FallWatch:
     """A fall criterion applied to a recording in progress (the torso sensors of ``sensor_names``;

@@ -104,7 +104,7 @@ def _run(job: RunJob) -> dict:
 def _bob_watch(loop, t0: float, t1: float):
     import mujoco
 
-    m = loop.cat.model
+    m = loop.plant.model
     bob = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "bob")]
     cat = [
         g

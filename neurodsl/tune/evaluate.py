@@ -192,7 +192,7 @@ def _eval_loop(loop, job, x, task, ev, fit) -> Outcome:
                 terms["fitness"] = combine(terms, f)
                 terms["seed"] = seed
                 terms["task"] = name
-                support = float(getattr(getattr(lp.cat, "task", None), "support", 0.0))
+                support = float(getattr(getattr(lp.plant, "task", None), "support", 0.0))
                 if support:
                     terms["support"] = support
                 if over:
@@ -217,7 +217,7 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
     fitness made of ``locomotion_time`` in ``mode: from_start`` alone, the run also stops at the
     first too-slow window (checked every 0.1 s): the fitness is settled there, and is the same as
     that of the full run."""
-    names = loop.cat.sensor_names
+    names = loop.plant.sensor_names
     cols = [names.index(n) for n in ("torso.x", "torso.z", "torso.roll", "torso.pitch", "torso.y")]
     every = int(task.record_every)
     nrec = int(round(task.duration * 1000.0 / loop.dt_ms)) // every + 1
@@ -248,12 +248,12 @@ def run_loop_terms(loop, task, fit, early_stop: bool = True) -> dict:
     b = S[:, cols]
     power = None
     if fit.cost_of_transport is not None:  # Σ |F·v| over the muscles, from the second row on
-        mus = loop.cat.muscle_names
+        mus = loop.plant.muscle_names
         fcols = [names.index(f"{m}.force") for m in mus]
         vcols = [names.index(f"{m}.velocity") for m in mus]
         power = np.zeros(r)
         power[1:] = np.abs(S[1:, fcols] * S[1:, vcols]).sum(axis=1)
-    mass = loop.cat.mass
+    mass = loop.plant.mass
     terms = loop_terms(ts[:r], b[:, 0], b[:, 1], b[:, 2], b[:, 3], fit, task, power, mass=mass)
     if gates is not None:  # the gates read CPG outputs and foot loads as well
         legs = [leg for leg in LEGS if f"{leg}.foot.load" in names]

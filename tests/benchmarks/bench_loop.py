@@ -50,7 +50,7 @@ def test_closed_loop_speed():
                 loop.step(200)
                 tag = "compiled" if compiled else "python"
                 rows[f"{task}_closed_loop_{method}_{tag}_us"] = _per_step(lambda n: loop.step(n), 2000)
-        cat = loop.cat
+        cat = loop.plant
         m, d = cat.model, cat.data
 
         def bare(n):

@@ -55,11 +55,13 @@ def _parts(task: str, n: int = 2000) -> dict[str, list[float]]:
     loop = ClosedLoop(ROOT / "networks" / "habu2019_cat.yaml", task=task)
     loop.reset()
     loop.step(300)
-    cn, cat = loop.cn, loop.cat
+    cn, cat = loop.cn, loop.plant
     m, d = cat.model, cat.data
     d2 = mujoco.MjData(m)
     body = cat.lockstep_binding()
-    ka = body.kernel_args  # m_adr, d_adr, sd, sadr, nj, nm, nf, inv_L, tl, tv, ctrl, bias, act0
+    b = body
+    ka = (b.sensordata, b.sensor_adr, b.n_joints, b.n_muscles, b.n_feet, b.inv_L_opt)
+    ka += (b.ten_length, b.ten_velocity, b.ctrl, b.bias, b.act0)
     body_only = _body_kernels()
     sens = np.empty(cat.n_sensors)
     act = body.activation.copy()
@@ -97,9 +99,7 @@ def _parts(task: str, n: int = 2000) -> dict[str, list[float]]:
         mujoco.mj_step(m, d2, n)
 
     def muscles_sensors():
-        body_only(
-            n, *ka[2:], u, act, body.params, body.constants, body.alpha_up, body.alpha_down, force, sens
-        )
+        body_only(n, *ka, u, act, body.params, body.constants, body.alpha_up, body.alpha_down, force, sens)
 
     def closed_loop():
         loop.step(n)

@@ -2,7 +2,6 @@
 parameter API the coupling uses, and the task registry."""
 
 import math
-import re
 
 import numpy as np
 import pytest
@@ -52,22 +51,18 @@ def test_the_plant_contract_behaves(plant):
 
 
 def test_the_cat_publishes_its_lockstep_binding():
-    """The binding's arguments are the generated lock-step's body arguments, in their order."""
-    from neurodsl.couple.lockstep import TEMPLATE
-
+    """The binding names what the generated lock-step packs of the body (its slot tables and its
+    body arrays, neurodsl.couple.lockstep); live views, the release event handed back by settle."""
     cat = FastCat(task="pendulum", release_time=0.2)
     b = cat.lockstep_binding()
     assert isinstance(b, LockstepBinding) and b is cat.lockstep_binding()  # cached while bound
-    sig = re.search(r"def lockstep\((.*?)\):", TEMPLATE.read_text(), re.S).group(1)
-    params = [p.strip() for p in sig.split(",")]
-    body = params[params.index("m_adr") : params.index("dt_s") + 1]
-    args = b.arguments()
-    assert len(args) == len(body) == 27
-    assert args[body.index("P")] is cat.muscles.P and args[body.index("force")] is cat.muscles.force
-    assert args[body.index("released")] == 0 and args[body.index("release_time")] == 0.2
-    assert args[body.index("t_phys")] == cat.time and args[body.index("dt_s")] == cat.dt
+    assert b.params is cat.muscles.P and b.force is cat.muscles.force and b.excitation is cat.muscles.u
+    assert b.sensordata.base is not None and b.n_muscles == len(cat.muscle_names)
+    assert b.release_time == 0.2 and b.dt == cat.dt
+    warn_total, released, t = b.live()
+    assert released == 0 and t == cat.time
     b.settle(True, None)  # what the compiled call hands back
-    assert cat.core.released and cat.lockstep_binding().arguments()[body.index("released")] == 1
+    assert cat.core.released and cat.lockstep_binding().live()[1] == 1
     cat.reset()
     assert not cat.core.released and cat.lockstep_binding() is not b  # a reset binds anew
     assert FastCat().lockstep_binding().release_time == math.inf

@@ -34,7 +34,7 @@ def test_a_plant_must_keep_the_whole_contract():
 
 def test_body_parameters_follow_the_variables(cn):
     loop = ClosedLoop(cn, task="flat", compiled=False)
-    m = loop.cat.muscles
+    m = loop.plant.muscles
     ip, bra = m.names.index("LH.IP"), m.names.index("LF.BRA")
     v = dict(cn.variables[0])
     assert m.k_stiff[ip] == v["ks_IP"] and m.lam[ip] == v["lam_IP"] and m.C[K1] == v["k1"]

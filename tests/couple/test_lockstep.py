@@ -43,7 +43,7 @@ def _same_run(a, b, duration, record_every=7, **reset):
     for loop, out in ((a, ra), (b, rb)):
         loop.reset(**reset)
         r = loop.run(duration, record_every=record_every)
-        out += [r.sensors, r.outputs, loop.Y.copy(), loop.cat.data.qpos.copy(), loop.t_ms]
+        out += [r.sensors, r.outputs, loop.Y.copy(), loop.plant.data.qpos.copy(), loop.t_ms]
     for x, y in zip(ra, rb):
         assert np.array_equal(x, y)
     return ra
@@ -55,7 +55,7 @@ def test_compiled_loop_is_the_python_loop_bit_for_bit(cn, task, variables):
     sens, outs, *_ = _same_run(a, b, 1.5, seed=3, noise=0.03, neural_noise_mV=1.0)
     assert np.ptp(outs, axis=0).max() > 0.3  # the network did something (outputs span 0 to ~0.46)
     if task == "flat":  # the body moved and the feedback pathways saw it
-        assert np.ptp(sens[:, a.cat.sensor_names.index("LH.foot.load")]) > 0.1
+        assert np.ptp(sens[:, a.plant.sensor_names.index("LH.foot.load")]) > 0.1
 
 
 def test_per_sensor_delays_bit_for_bit():
@@ -72,8 +72,8 @@ def test_pendulum_release_event(cn):
     a, b = _pair(cn, task="pendulum", release_time=0.3)
     _same_run(a, b, 0.6, record_every=10)
     for loop in (a, b):
-        assert loop.cat.core._released
-        assert loop.cat.data.eq_active[loop.cat.core._eq_hold] == 0
+        assert loop.plant.core._released
+        assert loop.plant.data.eq_active[loop.plant.core._eq_hold] == 0
 
 
 def test_chunking_does_not_change_the_trajectory(cn):
@@ -84,7 +84,7 @@ def test_chunking_does_not_change_the_trajectory(cn):
     for _ in range(300):
         b.step(1)
     a.step(300)
-    assert np.array_equal(a.Y, b.Y) and np.array_equal(a.cat.data.qpos, b.cat.data.qpos)
+    assert np.array_equal(a.Y, b.Y) and np.array_equal(a.plant.data.qpos, b.plant.data.qpos)
     assert a.t_ms == b.t_ms == pytest.approx(300.0)
 
 
@@ -112,14 +112,14 @@ def test_body_blow_up_reported_the_same_way(cn):
     a, b = _pair(cn, task="flat")
 
     def spoil(loop):
-        loop.cat.muscles.F_max[3] = math.nan  # LF.BRA
+        loop.plant.muscles.F_max[3] = math.nan  # LF.BRA
 
     ea, eb = _error(a, spoil), _error(b, spoil)
     assert ea == eb and ea[1] == "LF.BRA.F_max"
-    a.cat.muscles.F_max[3] = b.cat.muscles.F_max[3] = 10.0
+    a.plant.muscles.F_max[3] = b.plant.muscles.F_max[3] = 10.0
 
     def kick(loop):
-        loop.cat.data.qvel[13] = math.inf
+        loop.plant.data.qvel[13] = math.inf
 
     ea, eb = _error(a, kick), _error(b, kick)
     assert ea == eb and "between t = 20.0 and 21.0 ms" in ea[0]
@@ -139,7 +139,7 @@ def test_stop_on_fall_and_frames_the_same(cn):
     got = []
     for loop in (a, b):
         loop.reset()
-        z0 = loop.cat.read_sensors()[loop.cat.sensor_names.index("torso.z")]
+        z0 = loop.plant.read_sensors()[loop.plant.sensor_names.index("torso.z")]
         frames = []
         r = loop.run(
             3.0,
@@ -154,3 +154,18 @@ def test_stop_on_fall_and_frames_the_same(cn):
         assert np.array_equal(x, y)
     assert got[0][3] and got[0][0][-1] < 3.0  # it did stop early
     assert len(got[0][4]) == int(got[0][0][-1] * 1000) // 50
+
+
+def test_the_lockstep_arguments_are_packed_by_the_slot_tables():
+    """The template's signature is LI, LF and ARRAYS; every slot it names is in INT_SLOTS or
+    FLOAT_SLOTS and every slot is read or written by it; the generated text has them as literals."""
+    import re
+
+    text = lockstep.TEMPLATE.read_text()
+    sig = re.search(r"def lockstep\((.*?)\):", text, re.S).group(1)
+    assert [p.strip() for p in sig.split(",")] == ["LI", "LF", *lockstep.ARRAYS]
+    used = set(re.findall(r"\[(INT|FLOAT)\.(\w+)\]", text))
+    assert used == {("INT", n) for n in lockstep.INT_SLOTS} | {("FLOAT", n) for n in lockstep.FLOAT_SLOTS}
+    src = lockstep.source("some_kernels")
+    assert "INT." not in src.split('"""', 2)[2].replace("INT_", "") and "[FLOAT." not in src
+    assert f"LI[{lockstep.INT_SLOTS.index('code')}], LI[" in src

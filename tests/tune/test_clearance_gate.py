@@ -37,7 +37,7 @@ def test_the_shipped_walks_clearance_is_the_summarys():
     loop.reset()
     res = loop.run(6.0, record_every=5)
     sens = {n: res.sensors[:, i].astype(float) for i, n in enumerate(res.sensor_names)}
-    kin = stride_kinematics(res.t, sens, load_body().extension_signs(), loop.cat.mass * 9.81, transient=1.0)
+    kin = stride_kinematics(res.t, sens, load_body().extension_signs(), loop.plant.mass * 9.81, transient=1.0)
     g = GatesSpec(clearance=ClearanceGate(min=0.02, legs=["LH", "RH"]))
     out = gate_terms(
         res.t,
@@ -46,7 +46,7 @@ def test_the_shipped_walks_clearance_is_the_summarys():
         float(res.t[-1]),
         0.5,
         g,
-        loop.cat.mass * 9.81,
+        loop.plant.mass * 9.81,
         feet={leg: sens[f"{leg}.foot.z"] for leg in ("LH", "RH")},
     )
     summary = min(kin[leg]["clearance_m"] for leg in ("LH", "RH"))
