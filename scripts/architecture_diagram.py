@@ -5,12 +5,16 @@
 Each box is a folder of ``neurodsl/`` on its floor (``tests/architecture/test_layers.py``: FLOORS),
 with its line count; each arrow is "imports" where no path through other folders already says so
 (the transitive reduction of the measured folder-to-folder imports), so the drawing shows the
-pipeline rather than every edge; the full relation is listed under the picture.
+pipeline rather than every edge; the full relation is listed under the picture.  The measures
+drawn (:func:`measure`) go into the SVG's metadata as JSON, and
+``tests/architecture/test_architecture_doc.py`` holds the committed drawing to the code: the same
+folders, floors and arrows, and line counts within 15 %.
 """
 
 from __future__ import annotations
 
 import importlib.util
+import json
 import sys
 from collections import Counter
 from pathlib import Path
@@ -27,12 +31,10 @@ def _layers_module():
     return mod
 
 
-def main(out: str) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
+def measure() -> dict:
+    """The folders' floors and line counts, the folder-to-folder imports (with the number of
+    modules behind each) and the arrows drawn (their transitive reduction)."""
+    import networkx as nx
 
     tl = _layers_module()
     floors = tl.FLOORS
@@ -46,11 +48,28 @@ def main(out: str) -> None:
         f: sum(len(p.read_text(encoding="utf-8").splitlines()) for p in (tl.PKG / f).rglob("*.py"))
         for f in floors
     }
-    import networkx as nx
-
     G = nx.DiGraph(list(edges))
     G.add_nodes_from(floors)
     reduced = nx.transitive_reduction(G)
+    return {
+        "floors": dict(floors),
+        "lines": lines,
+        "imports": sorted([a, b, n] for (a, b), n in edges.items()),
+        "arrows": sorted([a, b] for a, b in reduced.edges),
+    }
+
+
+def main(out: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
+
+    m = measure()
+    floors, lines = m["floors"], m["lines"]
+    edges = Counter({(a, b): n for a, b, n in m["imports"]})
+    arrows = [tuple(e) for e in m["arrows"]]
     by_floor: dict[int, list[str]] = {}
     for f, k in sorted(floors.items(), key=lambda kv: (kv[1], kv[0])):
         by_floor.setdefault(k, []).append(f)
@@ -60,7 +79,7 @@ def main(out: str) -> None:
         for i, n in enumerate(names):
             pos[n] = ((i - (len(names) - 1) / 2) * 3.4 + shift, row * 1.0)
     fig, ax = plt.subplots(figsize=(7.5, 9))
-    for a, b in reduced.edges:
+    for a, b in arrows:
         (x0, y0), (x1, y1) = pos[a], pos[b]
         long = abs(y0 - y1) > 1.5  # spans boxes: bend it round them, away from the middle
         rad = (0.35 if x0 <= 0 else -0.35) if long else 0.0
@@ -109,11 +128,13 @@ def main(out: str) -> None:
     )
     fig.tight_layout()
     Path(out).parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out)
+    # the measures drawn, for the test that holds the drawing to the code; no date: the file
+    # changes only when they do
+    fig.savefig(out, metadata={"Description": json.dumps(m, sort_keys=True), "Date": None})
     plt.close(fig)
     print(
         f"wrote {out}: {len(floors)} folders, {len(edges)} folder-to-folder import relations "
-        f"({reduced.number_of_edges()} drawn)"
+        f"({len(arrows)} drawn)"
     )
     for a in sorted(floors, key=floors.get):
         print(f"  {a}: imports {', '.join(sorted(b for (x, b) in edges if x == a)) or '-'}")

@@ -88,7 +88,7 @@ def register(app: typer.Typer) -> None:
                 progress=update,
             )
         typer.echo((out / "report.md").read_text())
-        ok = sum(bool(r.get("success")) for r in res.runs)
+        ok = sum(r.success for r in res.runs)
         typer.echo(
             f"{ok}/{len(res.runs)} runs succeeded in {res.wall_s:.0f} s; wrote "
             + ", ".join(str(p) for p in res.files[:3])

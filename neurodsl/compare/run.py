@@ -47,11 +47,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
-import numpy as np
-
-from ..analysis.limb import limb_phases
-from ..analysis.loop import loop_summary, pf_sequence, rg_rhythm
-from ..analysis.naming import LEGS
+from ..analysis.reduce import reduce_limb, reduce_run
 from ..body.limb import MarkinLimb
 from ..core.errors import SpecError, did_you_mean
 from ..core.outputs import claim
@@ -185,70 +181,40 @@ def _run_one(
 
 def _limb_metrics(r, transient: float, row: dict, detail: dict) -> None:
     """The single-joint limb's columns (stance: ω > 0) into ``row``, and its details."""
-    ph = limb_phases(r.t, r.sensor("joint.velocity"), transient=transient)
-    q = r.sensor("joint.angle")[r.t >= r.t[0] + transient]
-    seq = pf_sequence(r.t, r.outputs, r.names, "", transient)
-    row.update(
-        period_s=ph["period_s"],
-        period_cv=ph.get("period_cv"),
-        stance_s=ph["stance_s"],
-        swing_s=ph["swing_s"],
-        duty_factor=ph["duty"],
-        gait="single limb",
-        speed_mps=None,
-        time_to_fall_s=None,
-        joint_range_deg={"joint": float(np.degrees(np.ptp(q)))} if q.size else None,
-        phase_order=order_text(seq),
-        phase_order_fraction=seq and seq["fraction_in_order"],
-    )
-    detail.update(
-        limb=ph, pf_sequence=seq, joint_min_max_rad=[float(q.min()), float(q.max())] if q.size else None
-    )
+    m = reduce_limb(r, transient)
+    row.update(_metric_columns(m), gait="single limb", speed_mps=None, time_to_fall_s=None)
+    row["joint_range_deg"] = m.joint_range_deg or None
+    detail.update(limb=m.limb, pf_sequence=m.pf_sequence, joint_min_max_rad=m.joint_extremes_rad)
 
 
 def _cat_metrics(r, transient: float, row: dict, detail: dict) -> None:
     """The cat's columns into ``row`` (after the transient, before a fall), and its summary."""
-    s = loop_summary(r.t, r.outputs, r.names, r.sensor_names, r.sensors, r.meta, transient=transient)
-    # every metric after the transient and before a fall (from 0.5 s when the cat falls earlier)
-    fall = s.get("fall", {}).get("time_s")
-    t_end = fall if fall is not None else r.t[-1]
-    tr = transient if r.t[0] + transient < t_end else min(0.5, t_end - r.t[0])
-    e = int(np.searchsorted(r.t, t_end, side="right"))
-    if fall is not None:
-        s["cpg"] = {leg: {"rhythm": rg_rhythm(r.t[:e], r.outputs[:e], r.names, leg, tr)} for leg in LEGS}
-        s["cpg_before_fall"] = True
-    per = [s["cpg"][leg]["rhythm"].get("period_s") for leg in LEGS]
-    cvs = [s["cpg"][leg]["rhythm"].get("period_cv") for leg in LEGS]
-    per = [p for p in per if p]
-    cvs = [c for c in cvs if c is not None]
-    legs = s.get("legs", {})
-    stance = [v["stance_s"] for v in legs.values() if v.get("stance_s")]
-    swing = [v["swing_s"] for v in legs.values() if v.get("swing_s")]
-    seqs = {leg: pf_sequence(r.t[:e], r.outputs[:e], r.names, f"{leg}.", tr) for leg in LEGS}
-    seq = seqs.get("LH") or next((v for v in seqs.values() if v), None)
-    fr = [v["fraction_in_order"] for v in seqs.values() if v and v["fraction_in_order"] is not None]
-    kk = (r.t >= r.t[0] + tr) & (r.t <= t_end)
-    jr: dict[str, list[float]] = {}
-    for j in sorted({x.rsplit(".", 1)[0] for x in r.sensor_names if x.endswith(".angle")}):
-        if kk.sum() > 1:
-            jr.setdefault(j.split(".", 1)[-1], []).append(
-                float(np.degrees(np.ptp(r.sensor(j + ".angle")[kk])))
-            )
+    m = reduce_run(r, transient)
+    s = m.summary
     row.update(
-        period_s=float(np.mean(per)) if per else None,
-        period_cv=float(np.max(cvs)) if cvs else None,
-        stance_s=float(np.mean(stance)) if stance else None,
-        swing_s=float(np.mean(swing)) if swing else None,
-        duty_factor=s.get("duty_factor"),
+        _metric_columns(m),
         gait=s.get("gait"),
         speed_mps=s.get("speed_mps"),
-        time_to_fall_s=s.get("fall", {}).get("time_s"),
-        joint_range_deg={j: float(np.mean(v)) for j, v in jr.items()},
-        phase_order=order_text(seq),
-        phase_order_fraction=float(min(fr)) if fr else None,
+        time_to_fall_s=m.fall_time_s,
     )
-    s.pop("cpg", None)
-    detail.update(summary=s, pf_sequence=seqs)
+    summary = {k: v for k, v in s.items() if k != "cpg"}
+    if m.fall_time_s is not None:
+        summary["cpg_before_fall"] = True
+    detail.update(summary=summary, pf_sequence=m.pf_sequences)
+
+
+def _metric_columns(m) -> dict:
+    """The columns every body has, from the run's reduction (:class:`~.analysis.reduce.RunMetrics`)."""
+    return {
+        "period_s": m.rg_period_s,
+        "period_cv": m.rg_period_cv,
+        "stance_s": m.stance_s,
+        "swing_s": m.swing_s,
+        "duty_factor": m.duty_factor,
+        "joint_range_deg": m.joint_range_deg,
+        "phase_order": order_text(m.pf_sequence),
+        "phase_order_fraction": m.pf_sequence_fraction,
+    }
 
 
 def compare(

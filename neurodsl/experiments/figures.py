@@ -19,8 +19,12 @@ from ..analysis.gait import STANCE_LOAD_FRACTION
 from ..analysis.naming import LEGS, body_weight
 from ..core.outputs import save_figure
 from ..integrate.results import LoopResult
+from .protocols import protocol
 
-__all__ = ["experiment_figures"]
+__all__ = ["experiment_figures", "TASK_FIGURES"]
+
+#: the figures a task's protocol may ask for (:attr:`neurodsl.experiments.protocols.Protocol.figures`)
+TASK_FIGURES = ("hip_phase", "strip")
 
 
 def _plt():
@@ -161,8 +165,8 @@ def experiment_figures(res, doc) -> list[Path]:
         out.append(_by_condition(plt, res, doc, key, "rate", "success rate", "success.png"))
         out.append(_by_condition(plt, res, doc, key, "speed_mps", "mean speed (m/s)", "speed.png"))
     out.append(_speed_and_drive(plt, res, kept))
-    if doc["experiment"]["task"] in ("slope", "step"):
-        out.append(_hip_phase(plt, res, doc, kept, key))
-    if doc["experiment"]["task"] == "lateral_step":
-        out.append(_strip(plt, res, kept))
+    own = {"hip_phase": lambda: _hip_phase(plt, res, doc, kept, key), "strip": lambda: _strip(plt, res, kept)}
+    assert set(own) == set(TASK_FIGURES)
+    for name in protocol(doc["experiment"]["task"]).figures:  # the task's own figures
+        out.append(own[name]())
     return [p for p in out if p is not None]

@@ -12,7 +12,8 @@ import re
 from dataclasses import dataclass, replace
 from typing import Any
 
-from .runs import RunJob
+from .job import RunJob
+from .protocols import protocol
 from .spec import Experiment
 
 __all__ = ["Planned", "plan", "reference_jobs", "REF_EXTRA_S"]
@@ -39,6 +40,7 @@ class Planned:
     seed: int
     phase: float | None  # of the aimed gait cycle (None: not aimed)
     reference: str | None  # the id of the reference run it is aimed by
+    error: str | None = None  # why it could not be aimed (then it is not run)
 
 
 def plan(ex: Experiment, out=None) -> list[Planned]:
@@ -87,7 +89,7 @@ def _job(ex: Experiment, jid: str, values: dict, cond: dict, seed: int, keep_dir
         record_every=int(sp.record_every),
         transient=float(sp.transient),
         metrics=list(sp.metrics),
-        success=sp.success.model_dump(),
+        success=sp.success,
         schedules=[(k, s.model_dump(exclude_none=True)) for k, s in sp.schedule.items()],
         method=sp.method,
         substeps=sp.substeps,
@@ -102,7 +104,7 @@ def _ref_id(vname: str, cond: dict, ex: Experiment, seed: int) -> str:
 
 def reference_jobs(ex: Experiment, runs: list[Planned]) -> dict[str, RunJob]:
     """The reference run of each aimed run (one per variant, variable condition and seed): the same
-    start on flat ground, long enough to hold the aimed cycle."""
+    start on the task the protocol aims from (flat ground), long enough to hold the aimed cycle."""
     refs: dict[str, RunJob] = {}
     for p in runs:
         if p.reference is None or p.reference in refs:
@@ -110,7 +112,7 @@ def reference_jobs(ex: Experiment, runs: list[Planned]) -> dict[str, RunJob]:
         refs[p.reference] = replace(
             p.job,
             id=p.reference,
-            task="flat",
+            task=protocol(p.job.task).reference_task,
             options={},
             keep=None,
             watch=None,

@@ -37,8 +37,8 @@ def _rows(res) -> list[dict]:
                 "condition": p.condition,
                 "seed": p.seed,
                 "phase": p.phase,
-                "options": {k: v for k, v in p.job.options.items() if k != "error"},
-                **r,
+                "options": {} if p.error is not None else dict(p.job.options),  # unaimed: none applied
+                **r.record(),
             }
         )
     return out

@@ -20,13 +20,13 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ..body.spec import load_body
-from ..body.task_options import task_options
 from ..core.errors import SpecError
 from ..core.outputs import claim, ensure_dir, write_atomic
 from ..tune import executors
 from . import aim
+from .job import ReferenceRun, RunResult
 from .plan import Planned, plan, reference_jobs
+from .protocols import protocol
 from .report import write_results
 from .runs import run_job, run_reference
 from .spec import Experiment, load_experiment
@@ -34,21 +34,19 @@ from .spec import Experiment, load_experiment
 __all__ = ["ExperimentResult", "run_experiment", "RUNS_FILE"]
 
 RUNS_FILE = "runs.jsonl"
-#: the contact watch spans this much before and after the aimed hit (s)
-WATCH_MARGIN_S = 0.35
 
 
 @dataclass
 class ExperimentResult:
     experiment: Experiment
     out_dir: Path
-    runs: list[dict]
+    runs: list[RunResult]  # in the order of planned
     planned: list[Planned]
     files: list[Path] = field(default_factory=list)
     wall_s: float = 0.0
 
 
-def _done(out: Path) -> dict[str, dict]:
+def _done(out: Path) -> dict[str, RunResult]:
     """Finished runs of an interrupted experiment (a cut-off last line is dropped)."""
     p = out / RUNS_FILE
     done = {}
@@ -59,13 +57,13 @@ def _done(out: Path) -> dict[str, dict]:
             except ValueError:
                 continue
             if isinstance(rec, dict) and isinstance(rec.get("id"), str):
-                done[rec["id"]] = rec
+                done[rec["id"]] = RunResult.from_record(rec)
     return done
 
 
-def _append(out: Path, rec: dict) -> None:
+def _append(out: Path, res: RunResult) -> None:
     with open(out / RUNS_FILE, "a", encoding="utf-8") as fh:
-        fh.write(json.dumps(rec, default=_plain) + "\n")
+        fh.write(json.dumps(res.record(), default=_plain) + "\n")
         fh.flush()
         os.fsync(fh.fileno())
 
@@ -78,11 +76,8 @@ def _plain(o):
     return str(o)
 
 
-def _aim(ex: Experiment, runs: list[Planned], refs: dict[str, Any]) -> list[Planned]:
-    """Fill in each aimed run's task options from its reference run (or mark it failed)."""
-    from ..body.tasks import STRING_LENGTH, pendulum_target
-
-    body = load_body()
+def _aim(ex: Experiment, runs: list[Planned], refs: dict[str, ReferenceRun]) -> list[Planned]:
+    """Each aimed run's job aimed by its task's protocol from its reference run (or why it cannot be)."""
     out = []
     rep = ex.spec.repeat
     for p in runs:
@@ -91,22 +86,12 @@ def _aim(ex: Experiment, runs: list[Planned], refs: dict[str, Any]) -> list[Plan
             continue
         ref = refs.get(p.reference)
         try:
-            if isinstance(ref, str) or ref is None:
-                raise ValueError(f"reference run failed: {ref}")
-            cyc = aim.aimed_cycle(ref, rep.phase_leg, rep.aim_after)
-            t = cyc.at(p.phase)
-            opts = task_options(p.job.task, p.job.options)
-            if p.job.task == "pendulum":
-                target = pendulum_target({**opts, "at": None}, body)
-                new = aim.pendulum_aim(ref, t, opts["side"], target, body.torso.height, STRING_LENGTH)
-                job = replace(
-                    p.job, options={**p.job.options, **new}, watch=(t - WATCH_MARGIN_S, t + WATCH_MARGIN_S)
-                )
-            else:
-                job = replace(p.job, options={**p.job.options, **aim.step_aim(ref, t, rep.phase_leg)})
-            out.append(replace(p, job=job))
+            if ref is None or not ref.ok:
+                raise ValueError(f"reference run failed: {None if ref is None else ref.error}")
+            t = aim.aimed_cycle(ref.result, rep.phase_leg, rep.aim_after).at(p.phase)
+            out.append(replace(p, job=protocol(p.job.task).aim(p.job, ref.result, t, rep.phase_leg)))
         except ValueError as e:
-            out.append(replace(p, job=replace(p.job, task="<unaimed>", options={"error": str(e)})))
+            out.append(replace(p, error=str(e)))
     return out
 
 
@@ -141,7 +126,7 @@ def run_experiment(
     return res
 
 
-def _references(ex, runs, exe, out: Path, done: dict) -> dict:
+def _references(ex, runs, exe, out: Path, done: dict) -> dict[str, ReferenceRun]:
     refs = reference_jobs(ex, runs)
     if not refs:
         return {}
@@ -150,32 +135,27 @@ def _references(ex, runs, exe, out: Path, done: dict) -> dict:
     return {j.id: r for j, r in zip(jobs, got)}
 
 
-def _run_all(runs: list[Planned], exe, out: Path, done: dict, progress) -> list[dict]:
+def _run_all(runs: list[Planned], exe, out: Path, done: dict, progress) -> list[RunResult]:
     todo = [p for p in runs if p.job.id not in done]
-    results = dict(done)
+    results: dict[str, RunResult] = dict(done)
     n_total = len(runs)
     if progress is not None:
         progress(len(results), n_total)
-    unaimed = [p for p in todo if p.job.task == "<unaimed>"]
-    for p in unaimed:
-        rec = {"id": p.job.id, "success": False, "why": "not aimed", "error": p.job.options.get("error")}
-        results[p.job.id] = rec
-        _append(out, rec)
-    jobs = [p.job for p in todo if p.job.task != "<unaimed>"]
+    for p in todo:
+        if p.error is not None:
+            res = RunResult.failure(p.job.id, "unaimed", "not aimed", p.error)
+            results[p.job.id] = res
+            _append(out, res)
+    jobs = [p.job for p in todo if p.error is None]
 
-    def got(i: int, rec: dict) -> None:
-        results[rec["id"]] = rec
-        _append(out, rec)
+    def got(i: int, res: RunResult) -> None:
+        results[res.id] = res
+        _append(out, res)
         if progress is not None:
             progress(len(results), n_total)
 
-    def lost(args: tuple, exc: BaseException) -> dict:
-        return {
-            "id": args[0].id,
-            "success": False,
-            "why": "error",
-            "error": f"worker lost: {type(exc).__name__}: {exc}",
-        }
+    def lost(args: tuple, exc: BaseException) -> RunResult:
+        return RunResult.failure(args[0].id, "error", "error", f"worker lost: {type(exc).__name__}: {exc}")
 
     exe.map(run_job, [(j,) for j in jobs], on_result=got, on_error=lost)
     return [results[p.job.id] for p in runs]

@@ -45,6 +45,7 @@ from ..lang.resolve import load_network
 from ..lang.schedule import ScheduleSpec
 from ..lang.varfile import load_variables
 from .metrics import METRICS
+from .protocols import aimed_tasks
 
 __all__ = [
     "ExperimentSpec",
@@ -62,8 +63,9 @@ MilliVolt = quantity(VOLTAGE, "a voltage", 1.0, "mV", "1 mV")
 Fraction = quantity(DIMENSIONLESS, "a fraction", 1.0, "", "0.02")
 Scalar = Union[StrictInt, StrictFloat, str]
 
-#: tasks whose perturbation is aimed at a phase of the gait cycle (``repeat.phases``)
-AIMED_TASKS = ("pendulum", "step")
+#: tasks whose perturbation is aimed at a phase of the gait cycle (``repeat.phases``): those whose
+#: protocol aims (:mod:`.protocols`)
+AIMED_TASKS = aimed_tasks()
 
 
 class PaperResult(StrictModel):

@@ -4,7 +4,8 @@
 in the order of ``job.names``).  Each worker process builds the compiled model once — a
 :class:`~neurodsl.couple.loop.ClosedLoop` for a body task, a
 :class:`~neurodsl.compile.compiled.CompiledNetwork` for the ``network`` task — keeps it in a
-module-level cache keyed by the job, and per candidate only calls ``set_variables`` and ``reset``.
+worker's model cache keyed by the job (:data:`neurodsl.couple.cache.WORKER_MODELS`, shared with the
+experiments' workers), and per candidate only calls ``set_variables`` and ``reset``.
 Compilation takes seconds; an evaluation should not.
 
 * body tasks (``flat``, ``slope``...): one closed-loop run per seed of ``evaluation.seeds``
@@ -26,7 +27,7 @@ import json
 import math
 import time
 from dataclasses import asdict, dataclass, field
-from typing import Any, Optional
+from typing import Optional
 
 import numpy as np
 
@@ -34,6 +35,7 @@ from ..analysis.naming import LEGS, G
 from ..body.fall import FallCriterion
 from ..compile.network import compile_network
 from ..core.errors import NumericError
+from ..couple.cache import WORKER_MODELS
 from ..couple.loop import ClosedLoop
 from ..integrate.simulate import simulate
 from ..lang.resolve import load_network
@@ -83,49 +85,43 @@ def job_from_problem(problem) -> EvalJob:
     )
 
 
-_CACHE: dict[str, Any] = {}
-
-
 def _models(job: EvalJob):
     return TaskSpec(**job.task), EvaluationSpec(**job.evaluation), FitnessSpec(**job.fitness)
 
 
 def _cached(job: EvalJob, also: int | None = None):
-    """The job's compiled model (``also``: the closed loop of ``evaluation.also[also]``)."""
-    k = job.key
+    """The job's compiled model (``also``: the closed loop of ``evaluation.also[also]``), built once
+    per worker (:data:`neurodsl.couple.cache.WORKER_MODELS`)."""
+    task, ev, _ = _models(job)
     if also is not None:
-        _cached(job)
-        ka = f"{k}/also/{also}"
-        if ka not in _CACHE:
-            task, ev, _ = _models(job)
-            extra = ev.also[also]
-            _CACHE[ka] = ClosedLoop(
+        extra = ev.also[also]
+        return WORKER_MODELS.get(
+            ("tune", job.key, "also", also),
+            lambda: ClosedLoop(
                 job.network_path,
                 task=extra.name,
                 variables=job.fixed,
                 method=task.method,
                 substeps=task.substeps,
                 **extra.options,
-            )
-        return _CACHE[ka]
-    if k not in _CACHE:
-        _CACHE.clear()
-        task, _, _ = _models(job)
+            ),
+        )
+
+    def build():
         if task.name == MOTOR_TASK:
-            _CACHE[k] = build_stage(job.network_path, job.fixed, task.options)
-        elif task.name == "network":
-            _CACHE[k] = compile_network(load_network(job.network_path), job.fixed)
-        else:
-            loop = ClosedLoop(
-                job.network_path,
-                task=task.name,
-                variables=job.fixed,
-                method=task.method,
-                substeps=task.substeps,
-                **task.options,
-            )
-            _CACHE[k] = loop
-    return _CACHE[k]
+            return build_stage(job.network_path, job.fixed, task.options)
+        if task.name == "network":
+            return compile_network(load_network(job.network_path), job.fixed)
+        return ClosedLoop(
+            job.network_path,
+            task=task.name,
+            variables=job.fixed,
+            method=task.method,
+            substeps=task.substeps,
+            **task.options,
+        )
+
+    return WORKER_MODELS.get(("tune", job.key), build)
 
 
 def evaluate_chunk(job: EvalJob, X) -> list[Outcome]:

@@ -44,9 +44,9 @@ def test_motor_pattern_stage_speed():
     rows["motor_candidates_per_s"] = 25 / wall
     free = load_tune_spec(ROOT / "tunes" / "study" / "habu2019.free.yaml")
     gjob = job_from_problem(free)
-    from neurodsl.tune.evaluate import _CACHE
+    from neurodsl.couple.cache import WORKER_MODELS
 
-    _CACHE.clear()
+    WORKER_MODELS.clear()
     gjob.fixed = {}  # the shipped values: a walk that lasts the whole 10 s (the slowest candidate)
     gjob.names = []
     evaluate_chunk(gjob, [[]])

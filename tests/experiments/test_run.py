@@ -42,10 +42,10 @@ def test_the_bob_hits_the_head_at_the_aimed_phase(pendulum):
     assert len(runs) == 4
     times = {}
     for jid, (p, r) in runs.items():
-        assert r["hit"] is not None and r["hit"]["geom"] == "cat/head", (jid, r)
+        assert r.hit is not None and r.hit["geom"] == "cat/head", (jid, r)
         t_aim = p.job.options["release_time"] + fall_time_from_horizontal(0.5)
-        assert abs(r["hit"]["time_s"] - t_aim) < 0.05, (jid, r["hit"]["time_s"], t_aim)
-        times[(p.condition["mass"], p.phase)] = r["hit"]["time_s"]
+        assert abs(r.hit["time_s"] - t_aim) < 0.05, (jid, r.hit["time_s"], t_aim)
+        times[(p.condition["mass"], p.phase)] = r.hit["time_s"]
     # the same start and phase meet the cat at the same moment whatever the mass; phase 0.5 later
     assert times[(0.5, 0.0)] == pytest.approx(times[(2.0, 0.0)], abs=0.005)
     assert 0.15 < times[(0.5, 0.5)] - times[(0.5, 0.0)] < 0.45
@@ -81,7 +81,7 @@ def test_a_bob_aimed_away_misses_and_that_fails_the_run(tmp_path):
         watch=(2.0, 3.0),
     )
     r = run_job(job)
-    assert r["hit"] is None and not r["success"] and r["why"] == "the bob missed the cat"
+    assert r.hit is None and not r.success and r.why == "the bob missed the cat"
 
 
 def _write(d, text, name="e.yaml"):
@@ -141,8 +141,8 @@ def test_a_killed_experiment_resumes_losing_no_finished_run(tmp_path, monkeypatc
     monkeypatch.setattr(ex_mod, "make_executor", lambda *a, **k: again)
     res = run_experiment(spec, tmp_path / "k", resume=True, figures=False)
     assert len(again.calls) == 2 and not set(again.calls) & {json.loads(ln)["id"] for ln in lines}
-    a = {r["id"]: r["metrics"] for r in full.runs}
-    b = {r["id"]: r["metrics"] for r in res.runs}
+    a = {r.id: r.metrics for r in full.runs}
+    b = {r.id: r.metrics for r in res.runs}
     assert a == b
     from neurodsl.core.errors import SpecError
 
@@ -166,7 +166,7 @@ def test_a_strip_beside_the_left_feet_is_not_under_them(tmp_path):
         tmp_path, STRIP.replace("INNER", "0.2")
     )  # its inner edge 20 cm left: the feet at 9 cm miss it
     (r,) = run_experiment(spec, tmp_path / "o", workers=1, figures=False).runs
-    assert r["course"]["on_strip"] is False and not r["success"] and "left the strip" in r["why"]
+    assert r.course["on_strip"] is False and not r.success and "left the strip" in r.why
 
 
 def _strip_run(left_z, right_z, n=400):
@@ -186,7 +186,7 @@ def _strip_run(left_z, right_z, n=400):
 
 
 def test_the_strip_check_counts_footprints():
-    from neurodsl.experiments.runs import _on_strip
+    from neurodsl.experiments.protocols import on_strip as _on_strip
 
     opts = {"side": "left", "start": 0.5, "length": 10, "height": 0.01}
     r = 0.012  # the cat's foot radius (bodies/cat.yaml)
