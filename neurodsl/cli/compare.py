@@ -86,23 +86,20 @@ def _study(study: Path, out: Path | None, workers: int, resume: bool, figures: b
 
     from ..compare.study import run_study
     from ..compare.study_spec import load_study
+    from ..core.progress import Progress
 
     if out is None:
         raise SpecError("compare --study: give --out DIR")
     st = load_study(find_input(study, "study"))
     typer.echo(f"study {st.spec.name}: {st.describe()}", err=True)
-    if progress and sys.stderr.isatty():
-        from rich.progress import Progress
+    shown = progress and sys.stderr.isatty()
+    with Progress(("description", "bar", "count", "remaining"), enabled=shown) as bar:
+        bar.task("study", None)
 
-        with Progress(transient=False) as bar:
-            task = bar.add_task("study", total=None)
+        def tick(k: int, n: int, label: str) -> None:
+            bar.step("study", k, total=n, description=label)
 
-            def tick(k: int, n: int, label: str) -> None:
-                bar.update(task, completed=k, total=n, description=label)
-
-            run_study(st, out, workers=workers, resume=resume, figures=figures, progress=tick)
-    else:
-        run_study(st, out, workers=workers, resume=resume, figures=figures)
+        run_study(st, out, workers=workers, resume=resume, figures=figures, progress=tick if shown else None)
     typer.echo((out / "study.md").read_text())
     typer.echo(f"wrote {out / 'study.json'}, study.md, study.csv" + (", figures" if figures else ""))
 

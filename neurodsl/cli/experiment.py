@@ -122,21 +122,15 @@ def register(app: typer.Typer) -> None:
 
 
 def _bar(enabled: bool, total: int, label: str):
+    """The experiment's progress: runs done of ``total``; yields ``update(done, n)`` (None: no bar)."""
     import contextlib
+
+    from ..core.progress import Progress
 
     @contextlib.contextmanager
     def bar():
-        if not enabled:
-            yield None
-            return
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
-        p = Progress(TextColumn(f"[bold]{label}"), MofNCompleteColumn(), BarColumn(), TimeElapsedColumn())
-        p.start()
-        tid = p.add_task("runs", total=total)
-        try:
-            yield lambda done, n: p.update(tid, completed=done, total=n)
-        finally:
-            p.stop()
+        with Progress(("description", "count", "bar", "elapsed"), enabled=enabled) as p:
+            p.task("runs", total, description=label)
+            yield (lambda done, n: p.step("runs", done, total=n)) if enabled else None
 
     return bar()

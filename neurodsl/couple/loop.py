@@ -34,12 +34,13 @@ from ..compile.noise import NoiseStream, check_noise_method
 from ..compile.variables import closure, reached_variables
 from ..core import integrators
 from ..core.errors import SpecError
+from ..core.progress import Progress
 from ..integrate.results import LoopResult, package_versions, resolved_spec
 from ..lang.expr import free_symbols
 from .binding import BodyParams, bind_io
 from .hooks import ScheduleHook, run_hooks
 from .parts import compiled_network, make_plant, neural_substeps, variable_values
-from .recording import FallWatch, Recording, progress_bar
+from .recording import FallWatch, Recording
 from .state import LoopState, LoopWiring
 from .steppers import CompiledStepper, make_stepper
 
@@ -351,14 +352,15 @@ class ClosedLoop:
             fall = FallCriterion.below(fall_height)
         nsteps = int(round(duration_s * 1000.0 / self.dt_ms))
         wall0 = _time.perf_counter()
-        with progress_bar(progress, f"{self.task_name}", nsteps, lambda: self.t_ms / 1000.0) as update:
+        with Progress(("description", "bar", "time", "remaining"), transient=True, enabled=progress) as bar:
+            bar.task("run", nsteps, description=self.task_name, t=0.0)
             rec = self.record(
                 nsteps,
                 record_every,
                 fall=fall,
                 frame=frame,
                 frame_every=frame_every,
-                progress=update,
+                progress=(lambda done: bar.step("run", done, t=self.t_ms / 1000.0)) if progress else None,
                 hooks=hooks,
                 dtype=dtype,
             )

@@ -9,20 +9,18 @@ inside the lock-step, the Python ones between their steps.
 progress.  An absolute floor on ``torso.z`` goes into the recording itself (``z_idx``, ``floor``)
 and is tested at every row, inside the compiled loop too; any other criterion (a floor relative
 to the reference height, roll and pitch) is tested by the run loop on the last row, every
-``check_every`` rows.  :func:`progress_bar` shows a run's progress.
+``check_every`` rows.
 """
 
 from __future__ import annotations
 
-import contextlib
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
 from ..body.fall import SENSORS, FallCriterion
 
-__all__ = ["Recording", "FallWatch", "progress_bar"]
+__all__ = ["Recording", "FallWatch"]
 
 
 @dataclass
@@ -104,26 +102,3 @@ class FallWatch:
             0.0 if self.pitch is None else row[self.pitch],
             self.reference_height,
         )
-
-
-@contextlib.contextmanager
-def progress_bar(enabled: bool, label: str, total: int, t_s: Callable[[], float]):
-    """A rich progress bar over ``total`` physics steps; yields ``update(done)`` (None when disabled)."""
-    if not enabled:
-        yield None
-        return
-    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
-
-    bar = Progress(
-        TextColumn("[bold]{task.description}"),
-        BarColumn(),
-        TextColumn("{task.fields[t]:.1f} s"),
-        TimeRemainingColumn(),
-        transient=True,
-    )
-    bar.start()
-    task_id = bar.add_task(label, total=total, t=0.0)
-    try:
-        yield lambda done: bar.update(task_id, completed=done, t=t_s())
-    finally:
-        bar.stop()

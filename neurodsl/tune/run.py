@@ -30,6 +30,7 @@ import numpy as np
 
 from ..core.errors import SpecError
 from ..core.outputs import claim, write_atomic
+from ..core.progress import Progress
 from ..plots.tuning import plot_tuning
 from .apply import apply_to_spec, best_network
 from .checkpoint import CHECKPOINT, load_checkpoint
@@ -216,26 +217,19 @@ def _generations(
     job = job_from_problem(problem)
     own = executor is None
     ex = make_executor(workers, scheduler) if own else executor
-    bar = None
+    bar = Progress(("description", "count", "bar", "info", "elapsed"), enabled=progress)
     try:
-        if progress:
-            bar = _progress_bar()
-            bar.start()
-            task_id = bar.add_task(
-                "generations", total=G, completed=opt.generation, info=f"best {_fmt(opt.best_f)}"
-            )
-            eval_id = bar.add_task("evaluations", total=1, completed=0, info=ex.description)
+        bar.init()
+        bar.task("generations", G, completed=opt.generation, info=f"best {_fmt(opt.best_f)}")
+        bar.task("evaluations", 1, completed=0, info=ex.description)
         while opt.generation < G:
             g = opt.generation
             w0 = time.perf_counter()
             job, support = supported_job(problem, job, opt, g)
             X = opt.ask()
             known = opt.known()
-            if bar is not None:
-                bar.reset(eval_id, total=int(np.isnan(known).sum()), completed=0)
-                prog = lambda k, n: bar.update(eval_id, completed=k)  # noqa: E731
-            else:
-                prog = None
+            bar.reset("evaluations", total=int(np.isnan(known).sum()))
+            prog = (lambda k, n: bar.step("evaluations", k)) if progress else None
             f, outcomes = evaluate_population(ex, job, X, known, on_progress=prog)
             wall = time.perf_counter() - w0
             failed = _log_failures(out, problem, g, X, outcomes)
@@ -258,33 +252,18 @@ def _generations(
             if opt.best_x is not None:
                 write_best(out, problem, opt.best_x, opt.best_f, g)
                 _write_best_terms(out, outcomes, f, opt.best_f, g)
-            if bar is not None:
-                bar.update(
-                    task_id,
-                    completed=opt.generation,
-                    info=f"best {_fmt(row['best_so_far'])}  mean {_fmt(row['mean'])}  failed {len(failed)}",
-                )
+            bar.step(
+                "generations",
+                opt.generation,
+                info=f"best {_fmt(row['best_so_far'])}  mean {_fmt(row['mean'])}  failed {len(failed)}",
+            )
             if on_generation is not None:
                 on_generation(g, row)
     finally:
-        if bar is not None:
-            bar.stop()
+        bar.close()
         if own:
             ex.close()
     return _result(out, problem, opt, history, plot)
-
-
-def _progress_bar():
-    """The (not yet started) progress display of a run: generations, and evaluations in each."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
-    return Progress(
-        TextColumn("[bold]{task.description}"),
-        MofNCompleteColumn(),
-        BarColumn(),
-        TextColumn("{task.fields[info]}"),
-        TimeElapsedColumn(),
-    )
 
 
 def _result(out: Path, problem: TuneProblem, opt: Optimizer, history: list, plot: bool) -> TuneResult:
