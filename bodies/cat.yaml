@@ -9,8 +9,8 @@
 # (6.0/3.2)^(1/3) = 1.233 (geometric similarity); masses are GenericCat x 1.875 (= 6.0/3.2); the
 # torso (head + trunk + tail, one rigid body) takes the rest of the 6.0 kg.  Muscle forces are
 # NSM TheCat-v7 / Rahmati-Prilutsky values x 1.52 (= 1.875^(2/3), force ~ cross-section), then
-# balanced so that equal co-activation of a leg's muscles holds the standing posture (docs/body.md).
-# Muscle L_opt is the path length in the standing posture divided by l_stand (see docs/body.md).
+# balanced so that equal co-activation of a leg's muscles holds the standing posture (docs/reference/body.md).
+# Muscle L_opt is the path length in the standing posture divided by l_stand (see docs/reference/body.md).
 name: nyanko
 description: >
   Habu et al. 2019 'Nyanko' cat: head, torso and tail one rigid body; four legs with three pitch
@@ -49,7 +49,7 @@ torso:
 
 legs:
   fore:
-    attach: [0.15, 0.09, 0.0113]       # scapula rotation centre (dorsal border), torso frame; y: see docs/body.md, "Track width"
+    attach: [0.15, 0.09, 0.0113]       # scapula rotation centre (dorsal border), torso frame; y: see docs/reference/body.md, "Track width"
     segments:
       - {name: scapula, joint: scapula, length: 57.7 mm, mass: 0.1183 kg, radius: 9 mm,
          pitch: 40 deg, range: [-25 deg, 35 deg], extension_sign: 1}
@@ -93,7 +93,7 @@ legs:
          F_max: 182 N, L_opt: 107.0 mm, k_stiff: 0.2, l_eq: 0.90}
 
   hind:
-    attach: [-0.15, 0.09, 0.0]         # hip joint, torso frame; y: see docs/body.md, "Track width"
+    attach: [-0.15, 0.09, 0.0]         # hip joint, torso frame; y: see docs/reference/body.md, "Track width"
     segments:
       - {name: thigh, joint: hip, length: 96.9 mm, mass: 0.2775 kg, radius: 11 mm,
          pitch: 30 deg, range: [-30 deg, 40 deg], extension_sign: 1}

@@ -1,4 +1,4 @@
-# The network of docs/tutorial.md: a two-neuron half-centre oscillator.
+# The network of docs/guide/tutorial.md: a two-neuron half-centre oscillator.
 # Two rhythm-generator neurons (persistent-sodium, Markin et al. 2010) excite one inhibitory
 # interneuron each, which inhibits the other side.  A tonic drive d excites both; the slow
 # inactivation of I_NaP ends each burst and the other side escapes: they alternate.

@@ -1,4 +1,4 @@
-# The bound of networks/habu2019_cat.yaml on flat ground (docs/tuning.md, "The walking cat"):
+# The bound of networks/habu2019_cat.yaml on flat ground (docs/results/walking.md, "The walking cat"):
 # session 2's ground-stage values, shipped in the spec until the lateral-sequence walk replaced
 # them.  60 s without a fall at 0.48 m/s from four starts, but both forelegs then both hind legs
 # (0.24 s cycle) and the PF phase order lost.

@@ -1,4 +1,4 @@
-# A more cat-like walk of networks/habu2019_cat.yaml on flat ground (docs/tuning.md, "The walking
+# A more cat-like walk of networks/habu2019_cat.yaml on flat ground (docs/results/walking.md, "The walking
 # cat"): `neurodsl tune tunes/habu_walk_catlike.yaml` (the gated search with a 0.62-0.75 s period
 # gate and a 0.5 m/s speed target, 60 generations from the shipped walk; records/tunes/habu_walk_catlike).
 # 60 s without a fall at 0.60-0.63 m/s from four starts; 0.62 s cycle, duty factor 0.54, lateral

@@ -1,6 +1,6 @@
 # The suspended stage (the paper's first stage: legs in the air, no afferent feedback) of
 # networks/habu2019_cat.yaml: the values that stage uses for the variables the ground stage
-# re-tuned (docs/cpg.md, docs/tuning.md).  Every other variable keeps the network's value.
+# re-tuned (docs/results/cpg.md, docs/results/walking.md).  Every other variable keeps the network's value.
 #
 #   neurodsl run networks/habu2019_cat.yaml --task suspended --variables networks/habu2019_cat.suspended.yaml ...
 variables:

@@ -1,4 +1,4 @@
-# A slower, cat-like walk of networks/habu2019_cat.yaml on flat ground (docs/tuning.md, "The
+# A slower, cat-like walk of networks/habu2019_cat.yaml on flat ground (docs/results/walking.md, "The
 # walking cat"): a search that kept the cycle period between 0.45 and 0.8 s and the PF phase
 # order intact.  60 s without a fall at 0.15-0.18 m/s from four starts; period ~0.68 s.
 #

@@ -24,7 +24,7 @@
 # leg load, excites Inab-E -> Mn2 (paper eq. 11); leg load inhibits RG-F (paper eq. 13).
 #
 # Values: the ground stage's, with which the cat walks on flat ground (lateral-sequence walk,
-# 0.55 m/s, 0.55 s cycle; docs/tuning.md, "The walking cat"; found by
+# 0.55 m/s, 0.55 s cycle; docs/results/walking.md, "The walking cat"; found by
 # `neurodsl tune tunes/habu_walk_gated.yaml`).  Other stages and gaits as variable files beside this
 # one (`neurodsl run ... --variables FILE`): habu2019_cat.suspended.yaml (the paper's first stage,
 # stepping in the air), habu2019_cat.catlike.yaml (a walk with the cat's 0.62 s cycle, less robust),

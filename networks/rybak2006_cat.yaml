@@ -7,7 +7,7 @@
 #
 # Everything but the PF part is the paper's spec: the same RG half-centre, motoneurons and
 # Mn -> muscle table, the same Ia (through Inab-E onto Mn2) and load feedback, the same alpha/beta
-# inter-leg inhibition, the same body binding.  The comparison of docs/comparison.md tunes each
+# inter-leg inhibition, the same body binding.  The comparison of docs/results/comparison.md tunes each
 # topology alike from the same start; the values here are that start (the paper's spec's shared
 # values, the Markin 2010 PF weights, synergy weights of 2).
 #

@@ -1,6 +1,6 @@
 """neurodsl: a declarative neural-simulation language and network builder for neuromechanics.
 
-The pipeline, one folder per layer (``docs/architecture.md``), each usable alone:
+The pipeline, one folder per layer (``docs/design/architecture.md``), each usable alone:
 
 * ``lang`` — :func:`load_network` reads YAML (pydantic schema, located errors) into a
   :class:`ResolvedNetwork` (names, units, expressions over named variables resolved);

@@ -1,12 +1,12 @@
-"""The NeuroML second-simulator check: export, run in pyLEMS, compare with neurodsl (docs/neuroml.md).
+"""The NeuroML second-simulator check: export, run in pyLEMS, compare (docs/reference/neuroml.md).
 
     python scripts/neuroml_pylems.py [--duration 10000] [--dt 0.1] [-o records/neuroml/pylems.json] [SPEC...]
     python scripts/neuroml_pylems.py networks/markin2010_single_joint.yaml --dt 0.05 0.025 \
         -o records/neuroml/pylems_fine.json
-    python scripts/neuroml_pylems.py --page-only     # the table of docs/neuroml.md from the records
+    python scripts/neuroml_pylems.py --page-only     # the table of docs/reference/neuroml.md from the records
 
 Needs the optional extra (`pip install -e '.[neuroml]'`).  Writes the record (JSON) and prints the
-Markdown table that docs/neuroml.md shows (tests/interchange/test_neuroml_docs.py checks the page
+Markdown table that docs/reference/neuroml.md shows (tests/interchange/test_neuroml_docs.py checks the page
 against the record).  pyLEMS is pure Python: the three networks take about half an hour at 0.1 ms.
 """
 
@@ -37,7 +37,9 @@ def main() -> None:
     )
     ap.add_argument("-o", "--out", default="records/neuroml/pylems.json")
     ap.add_argument(
-        "--page-only", action="store_true", help="only rewrite the table of docs/neuroml.md from the records"
+        "--page-only",
+        action="store_true",
+        help="only rewrite the table of docs/reference/neuroml.md from the records",
     )
     a = ap.parse_args()
     if a.page_only:

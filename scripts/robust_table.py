@@ -1,4 +1,4 @@
-"""The table of docs/tuning.md, "Where the robust walk stands": the shipped values and the
+"""The table of docs/results/walking.md, "Where the robust walk stands": the shipped values and the
 robust-walk search's stage-2 best on the same experiments, from their committed records
 (records/experiments/ and records/tunes/habu_walk_robust2/experiments.json, the tables of that search's
 experiments).  Prints the Markdown rows;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Run every shipped experiment into records/experiments/<name>/ (resumable: an interrupted one
-# continues), then regenerate docs/experiments.md from the results.  Usage (from the repo root):
+# continues), then regenerate docs/results/experiments.md from the results.  Usage (from the repo root):
 #   scripts/run_experiments.sh [--workers N] [NAME ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,4 +24,4 @@ for n in "${names[@]}"; do
   echo "$n: $(( $(date +%s) - t0 )) s"
 done
 echo "all: $(( $(date +%s) - start )) s"
-"$NEURODSL" experiment docs records/experiments/* -o docs/experiments.md --summary-in docs/tuning.md
+"$NEURODSL" experiment docs records/experiments/* -o docs/results/experiments.md --summary-in docs/results/walking.md

@@ -1,4 +1,4 @@
-"""Regenerate the figures of docs/visualisation.md: every view of the shipped networks (and of the
+"""Regenerate the figures of docs/reference/visualisation.md: every view of the shipped networks (and of the
 56-population test network), a diff, and a screenshot of the interactive page.
 
     python scripts/visualisation_figures.py            # writes docs/img/views/*.png

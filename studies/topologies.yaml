@@ -1,7 +1,7 @@
-# The topology study (docs/comparison.md): the paper's 12-neuron CPG, Markin-2016-style PF half-centres
+# The topology study (docs/results/comparison.md): the paper's 12-neuron CPG, Markin-2016-style PF half-centres
 # per joint, the classic two-level CPG, and the paper's CPG coupled by Danner 2017's interlimb
 # interneurons, tuned on equal terms and put through the same experiments; the shipped habu2019_cat
-# values (the long tuning of docs/tuning.md) as the reference row.
+# values (the long tuning of docs/results/walking.md) as the reference row.
 #
 # Equal terms: every topology starts from the same shared values (tunes/compare/start_shared*.yaml),
 # and goes through the same stages with the same budgets, fitness and optimiser seeds 1, 2, 3
@@ -13,7 +13,7 @@
 # The experiments then run on each topology with its best seed's values.
 #
 #   neurodsl compare --study studies/topologies.yaml --out records/studies/topologies --workers 2 --resume
-#   neurodsl compare --study-page records/studies/topologies --page docs/comparison.md
+#   neurodsl compare --study-page records/studies/topologies --page docs/results/comparison.md
 neurodsl_study: 1
 name: topologies
 description: four CPG topologies on the same cat, tuned in the same stages from the same start, and the shipped walk

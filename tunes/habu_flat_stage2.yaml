@@ -1,4 +1,4 @@
-# Second stage on flat ground (docs/tuning.md, "The walking cat"): the rhythm generator stays as
+# Second stage on flat ground (docs/results/walking.md, "The walking cat"): the rhythm generator stays as
 # tuned in the suspended stage (d, drive gains, tau_h, alpha, beta are not tuned, as in the paper's
 # procedure); the GA tunes the PF -> Mn synergies of fore and hind legs, every muscle's passive
 # element (k_stiff, l_eq), k1, lambda and the feedback gains, starting from a standing base that

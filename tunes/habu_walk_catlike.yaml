@@ -1,7 +1,7 @@
 # tunes/habu_walk_gated.yaml with the cat's cycle: a period gate of 0.62-0.75 s (the cat walks with
 # 0.64-0.69 s) and a speed target of 0.5 m/s; CMA-ES seed 8, 60 generations.  Started from the
 # shipped walk, it gave networks/habu2019_cat.catlike.yaml (run kept in records/tunes/habu_walk_catlike;
-# docs/tuning.md, "A more cat-like walk").
+# docs/results/walking.md, "A more cat-like walk").
 #
 #   neurodsl tune tunes/habu_walk_catlike.yaml --out runs/walk_catlike --workers 2
 neurodsl_tune: 1

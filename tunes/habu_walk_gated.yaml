@@ -1,8 +1,8 @@
-# The walking search of docs/tuning.md ("The walking cat") with the product: CMA-ES over the 72
-# variables that the research script scripts/walk_search/explore.py searched (PF -> Mn synergies,
+# The walking search of docs/results/walking.md ("The walking cat") with the product: CMA-ES over the 72
+# variables that the research script scripts/research/walk_search/explore.py searched (PF -> Mn synergies,
 # every muscle's passive element and output gain, k1, feedback gains, the rhythm generator's drive,
 # time constant and coupling), from the spec's current values (records/tunes/habu_walk_gated started
-# from the first walk, scripts/walk_search/best_walk_fast.json, and gave the shipped walk), with the
+# from the first walk, scripts/research/walk_search/best_walk_fast.json, and gave the shipped walk), with the
 # gates that made the search find a walk: the CPG keeps bursting (rhythm), a cycle of 0.45-0.8 s (period), PF phases in order,
 # one stance per CPG cycle and a mean speed of 0.45 m/s.  Fitness = (locomotion time + 3 x distance
 # + 0.05 x time up) x the gates, averaged over four perturbed starts.

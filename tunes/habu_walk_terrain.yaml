@@ -1,7 +1,7 @@
 # tunes/habu_walk_gated.yaml with two terrains in every candidate's evaluation (evaluation.also):
 # a 7 deg slope and a 15 mm step, one run each, beside the four flat-ground starts; CMA-ES seed 9,
 # 30 generations (8 minutes on 2 workers).  From the shipped walk it made the 15 mm step but not the
-# slope (records/tunes/habu_walk_terrain; docs/tuning.md, "The walking cat on the paper's terrains").
+# slope (records/tunes/habu_walk_terrain; docs/results/walking.md, "The walking cat on the paper's terrains").
 #
 #   neurodsl tune tunes/habu_walk_terrain.yaml --out runs/walk_terrain --workers 2
 neurodsl_tune: 1

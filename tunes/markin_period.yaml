@@ -1,7 +1,7 @@
 # A cheap tuning task (seconds, no body): tune the drive d and the RG -> In weight of the Markin
 # single-joint CPG so that its rhythm has a period of 0.8 s (it starts at about 1.18 s).
 # Runs standalone through batched neurodsl.simulate; used by the tests and the tutorial in
-# docs/tuning.md.
+# docs/guide/tuning.md.
 neurodsl_tune: 1
 description: Markin single-joint CPG towards a 0.8 s period
 network: ../networks/markin2010_single_joint.yaml

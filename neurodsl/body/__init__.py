@@ -1,6 +1,6 @@
 """The body layer: a declarative MuJoCo cat with 24 Brown-type muscles, its sensors and tasks.
 
-Public entry points (see ``docs/body.md``, ``docs/tasks.md``):
+Public entry points (see ``docs/reference/body.md``, ``docs/reference/tasks.md``):
 
 * :func:`load_body` / :class:`BodySpec` — the declarative spec (``bodies/cat.yaml``);
 * :func:`build_mjcf` — MJCF via ``dm_control.mjcf``;

@@ -1,7 +1,7 @@
 """Static analysis of a body: muscle lengths and moment arms over joint ranges, standing torques.
 
 Used by the tests (moment-arm signs, length ranges), by ``neurodsl body`` and by the design notes
-in ``docs/body.md`` (how the cat's F_max and L_opt were chosen).  Works on a fixed-torso model, so
+in ``docs/reference/body.md`` (how the cat's F_max and L_opt were chosen).  Works on a fixed-torso model, so
 only the 12 leg joints move.
 """
 

@@ -2,7 +2,7 @@
 
 Names (what feedback pathways in network specs bind to)::
 
-    <leg>.<joint>.angle | velocity              rad, rad/s (0 = standing posture; see docs/body.md)
+    <leg>.<joint>.angle | velocity              rad, rad/s (0 = standing posture; see docs/reference/body.md)
     <leg>.<muscle>.length | velocity            m, m/s (spatial-tendon path; + lengthening)
     <leg>.<muscle>.lnorm                        length / L_opt
     <leg>.<muscle>.force                        N, tension (≥ 0) applied in the last physics step

@@ -9,7 +9,7 @@ Quantities may carry units (:mod:`neurodsl.core.units`): lengths ``"96.9 mm"`` (
 ``"148 g"`` (bare: kg), forces ``"250 N"``, angles ``"30 deg"`` (bare: rad), the physics timestep
 ``"1 ms"`` (bare: ms, neurodsl's canonical time).
 
-Geometry conventions (see ``docs/body.md``): x forward, y left, z up.  Every leg joint is a hinge
+Geometry conventions (see ``docs/reference/body.md``): x forward, y left, z up.  Every leg joint is a hinge
 about +y.  A positive joint angle turns the distal segment "backwards" (its distal end moves from
 below the joint towards -x); the joint's ``extension_sign`` says whether that is extension (+1) or
 flexion (-1).  Joint angle 0 is the standing posture given by the segments' ``pitch``.

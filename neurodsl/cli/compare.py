@@ -111,7 +111,7 @@ def _study_page(d: Path, page: Path | None) -> None:
     from ..core.outputs import write_atomic
 
     if page is None:
-        raise SpecError("compare --study-page: give --page docs/comparison.md")
+        raise SpecError("compare --study-page: give --page docs/results/comparison.md")
     f = d / STUDY_FILE
     if not f.is_file():
         raise SpecError(f"{d}: no {STUDY_FILE} (run 'neurodsl compare --study FILE --out {d}' first)")

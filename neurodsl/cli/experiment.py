@@ -2,7 +2,7 @@
 
 neurodsl experiment list
 neurodsl experiment run slope --out runs/slope [--workers 2] [--scheduler tcp://host:8786] [--resume]
-neurodsl experiment docs records/experiments/* -o docs/experiments.md
+neurodsl experiment docs records/experiments/* -o docs/results/experiments.md
 """
 
 from __future__ import annotations
@@ -102,7 +102,7 @@ def register(app: typer.Typer) -> None:
         summary_in: List[Path] = typer.Option(
             [],
             "--summary-in",
-            help="also update the generated summary block of these pages (e.g. docs/tuning.md)",
+            help="also update the generated summary block of these pages (e.g. docs/results/walking.md)",
         ),
     ) -> None:
         """The experiments page of the docs, from committed results (every number from them)."""

@@ -1,7 +1,7 @@
 """The topology study: every topology, with its own tuned values, through the same experiments.
 
     neurodsl compare --study studies/topologies.yaml --out records/studies/topologies
-    neurodsl compare --study-page records/studies/topologies --page docs/comparison.md
+    neurodsl compare --study-page records/studies/topologies --page docs/results/comparison.md
 
 :func:`run_study` runs each experiment of the study (:mod:`neurodsl.experiments`) on each
 topology (:mod:`.study_spec`), in ``OUT/experiments/<topology>/<experiment>/`` (resumable: a
@@ -228,7 +228,7 @@ def _f(v, nd=2) -> str:
 
 
 def study_markdown(doc: dict, level: int = 2) -> str:
-    """The study's tables (also the block of ``docs/comparison.md``)."""
+    """The study's tables (also the block of ``docs/results/comparison.md``)."""
     h = "#" * level
     T = doc["topologies"]
     out = [
@@ -345,7 +345,7 @@ BEGIN, END = "<!-- study: begin (neurodsl compare --study-page) -->", "<!-- stud
 
 
 def page_block(doc: dict) -> str:
-    """The generated block of ``docs/comparison.md`` (markers included)."""
+    """The generated block of ``docs/results/comparison.md`` (markers included)."""
     return f"{BEGIN}\n{study_markdown(doc, level=3)}{END}"
 
 

@@ -1,6 +1,6 @@
 """The paper's experiments as data: protocols in YAML (``protocols/*.yaml``), run as rates over
 gait phases and seeds, reported beside the paper's numbers (``neurodsl experiment``,
-``docs/experiments.md``)."""
+``docs/results/experiments.md``)."""
 
 from .runner import ExperimentResult, run_experiment
 from .spec import Experiment, ExperimentSpec, load_experiment, shipped_experiments

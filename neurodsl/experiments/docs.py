@@ -1,4 +1,4 @@
-"""``docs/experiments.md``: the shipped experiments' committed results, rendered by one function, so
+"""``docs/results/experiments.md``: the shipped experiments' committed results, rendered by one function, so
 every number on the page is one of a ``results.json`` (``tests/docs/test_experiments_page.py``
 regenerates the page and compares)."""
 
@@ -20,7 +20,7 @@ results committed in `records/experiments/NAME/` (`results.json`, `results.csv`,
 figures).  A result is a rate: every condition is run from several seeds and, for the pendulum and
 the step, at several phases of the gait cycle (the perturbation aimed at a phase of LF's cycle from
 a reference run of the same start; a bob that misses is a failed run, not a success).  This page is
-generated from those files by `neurodsl experiment docs records/experiments/* -o docs/experiments.md`;
+generated from those files by `neurodsl experiment docs records/experiments/* -o docs/results/experiments.md`;
 no number here is typed by hand.
 """
 
@@ -31,7 +31,7 @@ def experiments_page(result_dirs, page_dir: Path | None = None) -> str:
 
 
 def terrain_block(result_dirs) -> str:
-    """The verdicts of the experiments, for ``docs/tuning.md``'s terrain section."""
+    """The verdicts of the experiments, for ``docs/results/walking.md``'s terrain section."""
     docs = [(Path(d), load_results(d)) for d in sorted(Path(x) for x in result_dirs)]
     return "\n".join([BEGIN, *summary_rows(docs, link="experiments.md#"), END])
 

@@ -3,7 +3,7 @@ table and the comparison with the paper), ``results.csv`` (a row per run), ``rep
 per variant with success counts such as ``7/8``, beside the paper's result) and the figures.
 
 :func:`summary_table` and :func:`paper_verdict` are the numbers; :func:`report_markdown` renders
-them, and the same function renders ``docs/experiments.md`` from committed ``results.json`` files
+them, and the same function renders ``docs/results/experiments.md`` from committed ``results.json`` files
 (:func:`docs_page`), so no number on that page is typed by hand.
 """
 
@@ -269,7 +269,7 @@ def summary_rows(docs: list[tuple[Path, dict]], link: str = "#") -> list[str]:
         pv = doc.get("paper_verdict") or {}
         name = doc["experiment"]["name"]
         rows.append(
-            f"| [{name}]({link}{name.replace('_', '-')}) | {pv.get('claim', '—')} | {_fmt(pv.get('paper'))} "
+            f"| [{name}]({link}{name}) | {pv.get('claim', '—')} | {_fmt(pv.get('paper'))} "
             f"{pv.get('unit', '')} | {_fmt(pv.get('ours'))} | "
             f"{'yes' if pv.get('reproduced') else 'no' if pv else '—'} |"
         )
@@ -277,7 +277,7 @@ def summary_rows(docs: list[tuple[Path, dict]], link: str = "#") -> list[str]:
 
 
 def docs_page(result_dirs: list[Path], title: str, intro: str, figure_root: Path | None = None) -> str:
-    """``docs/experiments.md`` from committed experiment results: every number comes from them."""
+    """``docs/results/experiments.md`` from committed experiment results: every number comes from them."""
     parts = [f"# {title}", "", intro.strip(), ""]
     docs = [(d, load_results(d)) for d in result_dirs]
     parts += summary_rows(docs) + [""]

@@ -7,7 +7,7 @@ checkpointed every generation as plain data.
     res = resume_tuning("runs/tune1", generations=40)
 
 CLI: ``neurodsl tune TUNESPEC --out DIR [--workers N] [--scheduler ADDRESS] [--generations N]`` and
-``neurodsl tune --resume DIR``.  See ``docs/tuning.md``.  The optimisers' operators (BLX-α, the
+``neurodsl tune --resume DIR``.  See ``docs/guide/tuning.md``.  The optimisers' operators (BLX-α, the
 roulette wheel) live in :mod:`neurodsl.tune.optim`.
 """
 

@@ -29,7 +29,7 @@ additive terms — locomotion_time, survival, distance — may be combined with 
 factor in [0, 1] that is 1 when the run does what a walk should (:func:`gate_terms`):
 ``rhythm`` (the CPG keeps bursting in every leg), ``period`` (its cycle within [min, max]),
 ``phase_order`` (PF phases sw → td → st → lo), ``single_stance`` (one stance per CPG cycle) and
-``speed`` (mean speed up to a target).  They are what made the walking search of docs/tuning.md work:
+``speed`` (mean speed up to a target).  They are what made the walking search of docs/results/walking.md work:
 without them a search rewards a silent CPG on a cat tipping forward, a bound or a gallop.
 """
 

@@ -1,4 +1,4 @@
-"""docs/architecture.md and its diagram match the code: a row per floor with the floor the layer
+"""docs/design/architecture.md and its diagram match the code: a row per floor with the floor the layer
 test gives it, every measured import allowed by the row's "may import", a recipe naming every
 folder, and the committed diagram (docs/img/architecture.svg) drawn from today's folders, floors
 and imports (line counts within 15 %: regenerate it with scripts/architecture_diagram.py)."""
@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-PAGE = ROOT / "docs" / "architecture.md"
+PAGE = ROOT / "docs" / "design" / "architecture.md"
 
 
 def _diagram_module():
@@ -70,7 +70,7 @@ def test_a_recipe_names_every_folder(measured):
     recipes = text[text.index("## How to add") : text.index("## The run directory")]
     named = set(re.findall(r"`(\w+)/", recipes)) | set(re.findall(r"`neurodsl/(\w+)/", recipes))
     missing = sorted(set(measured["floors"]) - named)
-    assert not missing, f"no recipe in docs/architecture.md names {missing}"
+    assert not missing, f"no recipe in docs/design/architecture.md names {missing}"
 
 
 def test_the_committed_diagram_is_drawn_from_the_code(measured):

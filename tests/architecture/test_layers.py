@@ -1,5 +1,5 @@
 """The package's layers, held against its imports: each folder imports only the folders below it
-(``docs/architecture.md``), the language and the bodies do not know each other, and no module
+(``docs/design/architecture.md``), the language and the bodies do not know each other, and no module
 imports itself round a circle — function-level imports included.  And its pieces fit on a screen:
 no module much longer than 400 lines, no function longer than 80 lines or of more than
 :data:`MAX_STATEMENTS` statements (every statement in its body, nested ones included, counted with
@@ -75,7 +75,7 @@ def _folder(mod: str) -> str | None:
 
 def test_every_folder_has_a_floor():
     folders = {p.name for p in PKG.iterdir() if p.is_dir() and (p / "__init__.py").exists()}
-    assert folders == set(FLOORS), "a new folder needs its floor in FLOORS and in docs/architecture.md"
+    assert folders == set(FLOORS), "a new folder needs its floor in FLOORS and in docs/design/architecture.md"
 
 
 def test_no_import_goes_up_or_sideways():

@@ -6,7 +6,7 @@ of the topology study (tunes/study/habu2019.motor.yaml, .free.yaml): candidates 
 motor-pattern task (a batch of 25 candidates, 5 s each on the replayed walk, one seed: a worker's
 share of a generation of 50) and of the closed-loop ground task (10 s on flat ground from 2 seeds,
 the gated walk's fitness, stopped at a fall — timed on the shipped values, which do not fall, so the
-closed-loop figure is its slowest case).  Writes bench_motor.json; docs/performance.md reports the
+closed-loop figure is its slowest case).  Writes bench_motor.json; docs/design/performance.md reports the
 ratio.  Other processes on the 2 cores slow both sides alike; the ratio is the figure to read.
 """
 

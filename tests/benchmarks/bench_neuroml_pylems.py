@@ -1,7 +1,7 @@
 """The NeuroML second-simulator check on demand
 (``pytest -m benchmark tests/benchmarks/bench_neuroml_pylems.py -s``).
 
-A short version of ``scripts/neuroml_pylems.py`` (the record docs/neuroml.md shows): the Markin 2010
+A short version of ``scripts/neuroml_pylems.py`` (the record docs/reference/neuroml.md shows): the Markin 2010
 single joint exported, run 2 s in pyLEMS and in neurodsl's ``euler`` at the same 0.1 ms step.  The
 bound is the measured value with room (0.62 mV at 2 s); the full 10 s table is in the docs.
 """

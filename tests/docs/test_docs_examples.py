@@ -1,4 +1,5 @@
-"""Every ```yaml block in docs/*.md and README.md is a fixture (convention: top of docs/language.md).
+"""Every ```yaml block in docs/**/*.md and README.md is a fixture (convention: top of
+docs/reference/language.md).
 
 * no marker: a complete network file; it must validate (load + graph checks, no warnings) and,
   if it has populations, compile and run 200 ms with finite outputs;
@@ -34,7 +35,7 @@ from neurodsl.graph.build import build_graph
 from neurodsl.lang.resolve import load_network
 
 ROOT = Path(__file__).resolve().parents[2]
-PAGES = sorted((ROOT / "docs").glob("*.md")) + [p for p in [ROOT / "README.md"] if p.exists()]
+PAGES = sorted((ROOT / "docs").rglob("*.md")) + [p for p in [ROOT / "README.md"] if p.exists()]
 FENCE = re.compile(r"^(\s*)```\s*(\S*)\s*$")
 
 
@@ -110,7 +111,7 @@ def test_docs_exist_and_have_examples():
 
 
 def test_convention_is_stated_at_the_top_of_the_reference():
-    head = (ROOT / "docs" / "language.md").read_text()[:3000]
+    head = (ROOT / "docs" / "reference" / "language.md").read_text()[:3000]
     for marker in ("# file:", "# not-a-network", "# expect-error:", "tests/docs/test_docs_examples.py"):
         assert marker in head
 
@@ -222,7 +223,7 @@ def _data_without_comments(text: str):
 
 
 def test_tutorial_network_is_the_example_file():
-    blocks = [b for b in blocks_of(ROOT / "docs" / "tutorial.md") if b.file == "half_centre.yaml"]
+    blocks = [b for b in blocks_of(ROOT / "docs" / "guide" / "tutorial.md") if b.file == "half_centre.yaml"]
     assert len(blocks) == 1
     example = (ROOT / "examples" / "half_centre.yaml").read_text()
     assert _data_without_comments(blocks[0].text) == _data_without_comments(example)
@@ -314,15 +315,15 @@ def _schema_models():
 
 
 def test_reference_documents_every_key_of_the_schema():
-    """Every key a network file may contain is named in docs/language.md (as `key`)."""
-    text = (ROOT / "docs" / "language.md").read_text()
+    """Every key a network file may contain is named in docs/reference/language.md (as `key`)."""
+    text = (ROOT / "docs" / "reference" / "language.md").read_text()
     missing = []
     for name, model in sorted(_schema_models().items()):
         for key, f in model.model_fields.items():
             k = f.alias or key
             if f"`{k}`" not in text and f"`{k}:" not in text:
                 missing.append(f"{name}.{k}")
-    assert not missing, "keys not documented in docs/language.md: " + ", ".join(missing)
+    assert not missing, "keys not documented in docs/reference/language.md: " + ", ".join(missing)
 
 
 def test_direct_half_centre_variant_behaves_as_the_tutorial_says(tmp_path):
@@ -330,7 +331,9 @@ def test_direct_half_centre_variant_behaves_as_the_tutorial_says(tmp_path):
     from neurodsl.analysis.rhythm import bursts, phase_lag
     from neurodsl.integrate.simulate import simulate
 
-    (b,) = [b for b in blocks_of(ROOT / "docs" / "tutorial.md") if b.file == "half_centre_direct.yaml"]
+    (b,) = [
+        b for b in blocks_of(ROOT / "docs" / "guide" / "tutorial.md") if b.file == "half_centre_direct.yaml"
+    ]
     path = _materialise(b, tmp_path)
     net = load_network(path)
 
@@ -355,7 +358,7 @@ def test_lone_rg_neuron_is_tonic_as_the_tutorial_says(tmp_path):
     """Tutorial §1: alone at d = 1.4 the RG neuron settles into tonic activity, output about 0.19."""
     from neurodsl.integrate.simulate import simulate
 
-    (b,) = [b for b in blocks_of(ROOT / "docs" / "tutorial.md") if b.file == "one_rg.yaml"]
+    (b,) = [b for b in blocks_of(ROOT / "docs" / "guide" / "tutorial.md") if b.file == "one_rg.yaml"]
     res = simulate(load_network(_materialise(b, tmp_path)), duration="5 s")
     o = res.output("RG-F")[res.t > 2000.0]
     assert np.ptp(o) < 0.01

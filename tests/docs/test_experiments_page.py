@@ -1,4 +1,4 @@
-"""docs/experiments.md and the terrain block of docs/tuning.md are the committed experiment
+"""docs/results/experiments.md and the terrain block of docs/results/walking.md are the committed experiment
 results rendered: regenerating them from ``records/experiments/*/results.json`` gives the pages as
 they are, so no number on them is typed by hand."""
 
@@ -17,19 +17,19 @@ def test_every_shipped_experiment_has_committed_results():
 
 
 def test_the_experiments_page_is_the_results_rendered():
-    page = (ROOT / "docs" / "experiments.md").read_text(encoding="utf-8")
-    assert page == experiments_page(RESULTS, ROOT / "docs")
+    page = (ROOT / "docs" / "results" / "experiments.md").read_text(encoding="utf-8")
+    assert page == experiments_page(RESULTS, ROOT / "docs" / "results")
 
 
-def test_the_terrain_block_of_the_tuning_page_is_the_results_rendered():
-    page = (ROOT / "docs" / "tuning.md").read_text(encoding="utf-8")
+def test_the_terrain_block_of_the_walking_page_is_the_results_rendered():
+    page = (ROOT / "docs" / "results" / "walking.md").read_text(encoding="utf-8")
     i, j = page.index(BEGIN), page.index(END) + len(END)
     assert page[i:j] == terrain_block(RESULTS)
 
 
 def test_the_pages_figures_exist():
-    page = (ROOT / "docs" / "experiments.md").read_text(encoding="utf-8")
+    page = (ROOT / "docs" / "results" / "experiments.md").read_text(encoding="utf-8")
     import re
 
     for target in re.findall(r"!\[[^\]]*\]\(([^)]+)\)", page):
-        assert (ROOT / "docs" / target).resolve().exists(), target
+        assert (ROOT / "docs" / "results" / target).resolve().exists(), target

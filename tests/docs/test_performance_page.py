@@ -1,4 +1,4 @@
-"""The figures docs/performance.md quotes from a benchmark record are that record's."""
+"""The figures docs/design/performance.md quotes from a benchmark record are that record's."""
 
 import json
 
@@ -7,7 +7,7 @@ from conftest import ROOT
 
 def test_the_motor_stage_section_quotes_bench_motor_json():
     b = json.loads((ROOT / "tests" / "benchmarks" / "bench_motor.json").read_text())
-    page = (ROOT / "docs" / "performance.md").read_text(encoding="utf-8")
+    page = (ROOT / "docs" / "design" / "performance.md").read_text(encoding="utf-8")
     sec = page.split("## The motor-pattern stage beside a closed-loop evaluation", 1)[1].split("\n## ", 1)[0]
     for text in (
         f"**{b['motor_candidates_per_s']:.1f} candidates per second**",

@@ -1,4 +1,4 @@
-"""docs/neuroml.md shows the table the committed pyLEMS records make (no number the script did not
+"""docs/reference/neuroml.md shows the table the committed pyLEMS records make (no number the script did not
 produce)."""
 
 import json
@@ -9,7 +9,7 @@ from neurodsl.interchange.neuroml.compare import PAGE_MARKS, RECORDS, page_table
 
 
 def test_page_table_is_the_records():
-    page = (ROOT / "docs" / "neuroml.md").read_text()
+    page = (ROOT / "docs" / "reference" / "neuroml.md").read_text()
     a, b = page.index(PAGE_MARKS[0]) + len(PAGE_MARKS[0]), page.index(PAGE_MARKS[1])
     assert page[a:b].strip() == page_table(ROOT).strip()
 

@@ -88,7 +88,7 @@ def test_variable_file_by_path_is_the_mapping():
 
 @pytest.mark.parametrize("start", [(None, 0.0, 0.0), (0, 0.02, 1.0)])
 def test_the_cat_like_walk(start):
-    """networks/habu2019_cat.catlike.yaml (docs/tuning.md, "A more cat-like walk"): the same walk
+    """networks/habu2019_cat.catlike.yaml (docs/results/walking.md, "A more cat-like walk"): the same walk
     with a cycle near the cat's 0.64-0.69 s, at the paper's speed."""
     from neurodsl.couple.loop import ClosedLoop
 

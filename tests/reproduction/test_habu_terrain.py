@@ -1,5 +1,5 @@
 """The shipped walk of networks/habu2019_cat.yaml on the paper's terrains and perturbations, with the
-flat-ground parameters unchanged (as in the paper): what docs/tuning.md, "The walking cat on the
+flat-ground parameters unchanged (as in the paper): what docs/results/walking.md, "The walking cat on the
 paper's terrains", reports — an upslope of 5°, a 10 mm step, a 10 mm lateral step, a 1 kg pendulum
 hitting the front and a 0.3 kg one hitting the right side are survived — and, to show the limits
 are real, a 30 mm step and a 9° slope are not."""

@@ -1,6 +1,6 @@
 """The topology study (``neurodsl compare --study``): every topology runs the same experiment with
 its own tuned values, the record counts what ran, a finished study resumes without running again,
-bad study files are located, and docs/comparison.md's block is the committed study's."""
+bad study files are located, and docs/results/comparison.md's block is the committed study's."""
 
 import json
 import subprocess
@@ -97,9 +97,10 @@ def test_bad_study_files_are_located(tmp_path):
 
 def test_the_comparison_page_block_is_the_committed_study():
     rec = ROOT / "records" / "studies" / "topologies" / "study.json"
-    page = (ROOT / "docs" / "comparison.md").read_text(encoding="utf-8")
+    page = (ROOT / "docs" / "results" / "comparison.md").read_text(encoding="utf-8")
     doc = json.loads(rec.read_text())
     assert update_page(page, doc) == page, (
-        "regenerate: neurodsl compare --study-page records/studies/topologies --page docs/comparison.md"
+        "regenerate: neurodsl compare --study-page records/studies/topologies "
+        "--page docs/results/comparison.md"
     )
     assert study_markdown(doc, level=3) in page

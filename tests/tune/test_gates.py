@@ -1,5 +1,5 @@
 """Fitness gates: synthetic CPG bursts and footfalls with known answers, the spec's checks, and the
-three gaits of docs/tuning.md scored through the product (walk > gallop > bound)."""
+three gaits of docs/results/walking.md scored through the product (walk > gallop > bound)."""
 
 import json
 
@@ -178,7 +178,9 @@ def test_the_product_scores_the_three_gaits(gated):
         "bound": {**cur, **load_variables(ROOT / "networks" / "habu2019_cat.bound.yaml")},
         "gallop": {
             **cur,
-            **json.loads((ROOT / "scripts" / "walk_search" / "start_gallop.json").read_text())["values"],
+            **json.loads((ROOT / "scripts" / "research" / "walk_search" / "start_gallop.json").read_text())[
+                "values"
+            ],
         },
     }
     X = np.array([[v[n] for n in p.names] for v in sets.values()])

@@ -125,11 +125,11 @@ def test_the_tuning_spec_shown_in_the_docs_loads():
 
     from neurodsl.tune import load_tune_text
 
-    text = (ROOT / "docs" / "tuning.md").read_text()
+    text = (ROOT / "docs" / "guide" / "tuning.md").read_text()
     blocks = [b for b in re.findall(r"```yaml\n(.*?)```", text, re.S) if "parameters:" in b]
     assert blocks
     for b in blocks:
-        pr = load_tune_text(b, "docs/tuning.md", base=ROOT / "docs")
+        pr = load_tune_text(b, "docs/guide/tuning.md", base=ROOT / "docs" / "guide")
         assert "d" in pr.names and "F_load_th" not in pr.names and pr.fixed == {"F_load_th": 2.5}
         i = pr.names.index("d")
         assert (pr.lo[i], pr.hi[i]) == (1.8, 2.4)

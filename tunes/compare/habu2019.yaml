@@ -1,6 +1,6 @@
-# Topology comparison on equal terms (docs/comparison.md), ground stage 2 of 2: the paper's 12-neuron CPG (networks/habu2019_cat.yaml).
+# Topology comparison on equal terms (docs/results/comparison.md), ground stage 2 of 2: the paper's 12-neuron CPG (networks/habu2019_cat.yaml).
 # From stage 1's best (habu2019.stage1.yaml: standing and shuffling, every CPG silent under load) the
-# gated walk of docs/tuning.md is 0 for every candidate (no rhythm, so the rhythm and period gates
+# gated walk of docs/results/walking.md is 0 for every candidate (no rhythm, so the rhythm and period gates
 # are 0), so stage 2 keeps stage 1's terms and multiplies them by the two smooth gates only: speed
 # (target 0.45 m/s, linear) and single stance (power 4).  The same for every topology: fitness,
 # budget (stage 1 24 x 21 = 504, then 24 x 42 = 1,008: 1,512 candidates), seeds and task; the tuned

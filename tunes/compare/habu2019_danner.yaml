@@ -1,4 +1,4 @@
-# Topology comparison on equal terms (docs/comparison.md), ground stage 2 of 2: the paper's 12-neuron CPG with Danner 2017's interlimb interneurons (networks/habu2019_danner_cat.yaml).
+# Topology comparison on equal terms (docs/results/comparison.md), ground stage 2 of 2: the paper's 12-neuron CPG with Danner 2017's interlimb interneurons (networks/habu2019_danner_cat.yaml).
 # Stage 2 as for every topology (habu2019.yaml says why): from stage 1's best, stage 1's terms times
 # the two smooth gates, speed
 # (target 0.45 m/s, linear) and single stance (power 4).  The same for every topology: fitness,

@@ -1,4 +1,4 @@
-# Topology comparison on equal terms (docs/comparison.md), ground stage 1 of 2: Markin-2016-style PF half-centres per joint (networks/markin2016_cat.yaml).
+# Topology comparison on equal terms (docs/results/comparison.md), ground stage 1 of 2: Markin-2016-style PF half-centres per joint (networks/markin2016_cat.yaml).
 # From the shared suspended-stage values every candidate collapses within 0.5 s, so the gated
 # walk's fitness is 0 for all and gives CMA-ES nothing to follow; stage 1 rewards standing up and
 # moving (time up + longest stretch at >= 0.05 m/s + 3 x distance, no gates), stage 2

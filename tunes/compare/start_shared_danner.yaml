@@ -1,4 +1,4 @@
-# The shared start of the topology comparison (docs/comparison.md): the values every cat topology
+# The shared start of the topology comparison (docs/results/comparison.md): the values every cat topology
 # begins its ground-stage tuning from — the suspended stage's shared values (those of
 # networks/habu2019_cat.suspended.yaml and the defaults of networks/markin2016_cat.yaml: passive
 # elements k_stiff 0.05, l_eq 0.95, output gains 1, no feedback yet), the same for every topology.

@@ -1,4 +1,4 @@
-# The topology study on equal terms (docs/comparison.md, studies/topologies.yaml), stage 'motor': the network open loop on the shipped walk's sensor streams, fitted to that walk's motor pattern
+# The topology study on equal terms (docs/results/comparison.md, studies/topologies.yaml), stage 'motor': the network open loop on the shipped walk's sensor streams, fitted to that walk's motor pattern
 # Topology: the paper's 12-neuron CPG (networks/habu2019_cat.yaml).  Every topology has the same stages, start
 # (tunes/compare/start_shared.yaml: the shared suspended values), budgets, fitness and seeds; the study
 # runs each stage from the previous stage's best with optimiser seeds 1, 2, 3 (--seed, --start).  Alone:

@@ -1,4 +1,4 @@
-# The topology study on equal terms (docs/comparison.md, studies/topologies.yaml), stage 'motor_emg': the same, fitted to walking cats' EMG timing (tunes/targets/cat_emg_walk.yaml), a pattern no topology produced
+# The topology study on equal terms (docs/results/comparison.md, studies/topologies.yaml), stage 'motor_emg': the same, fitted to walking cats' EMG timing (tunes/targets/cat_emg_walk.yaml), a pattern no topology produced
 # Topology: Markin-2016-style PF half-centres per joint (networks/markin2016_cat.yaml).  Every topology has the same stages, start
 # (tunes/compare/start_shared.yaml: the shared suspended values), budgets, fitness and seeds; the study
 # runs each stage from the previous stage's best with optimiser seeds 1, 2, 3 (--seed, --start).  Alone:

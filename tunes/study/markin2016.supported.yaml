@@ -1,4 +1,4 @@
-# The topology study on equal terms (docs/comparison.md, studies/topologies.yaml), stage 'supported': on flat ground with a body-weight support lowered from 60 % to 0 % over the generations
+# The topology study on equal terms (docs/results/comparison.md, studies/topologies.yaml), stage 'supported': on flat ground with a body-weight support lowered from 60 % to 0 % over the generations
 # Topology: Markin-2016-style PF half-centres per joint (networks/markin2016_cat.yaml).  Every topology has the same stages, start
 # (tunes/compare/start_shared.yaml: the shared suspended values), budgets, fitness and seeds; the study
 # runs each stage from the previous stage's best with optimiser seeds 1, 2, 3 (--seed, --start).  Alone:

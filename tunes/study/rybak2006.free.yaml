@@ -1,4 +1,4 @@
-# The topology study on equal terms (docs/comparison.md, studies/topologies.yaml), stage 'free': on flat ground unsupported, from the supported stage's best
+# The topology study on equal terms (docs/results/comparison.md, studies/topologies.yaml), stage 'free': on flat ground unsupported, from the supported stage's best
 # Topology: the classic two-level CPG (Rybak et al. 2006) (networks/rybak2006_cat.yaml).  Every topology has the same stages, start
 # (tunes/compare/start_shared.yaml: the shared suspended values), budgets, fitness and seeds; the study
 # runs each stage from the previous stage's best with optimiser seeds 1, 2, 3 (--seed, --start).  Alone:

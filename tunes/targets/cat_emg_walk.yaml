@@ -1,5 +1,5 @@
 # Target EMG burst timing of walking cats, per muscle of the neurodsl cat body (hind: IP BFA VA TA BFP GA;
-# fore: BRC SVT SSP BRA BB TRI).  Read with docs/cat_data.md.  The YAML is the record.
+# fore: BRC SVT SSP BRA BB TRI).  Read with docs/reference/cat_data.md.  The YAML is the record.
 neurodsl_target: 1
 kind: motor_pattern
 name: cat_emg_walk

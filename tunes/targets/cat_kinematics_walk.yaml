@@ -1,5 +1,5 @@
 # Walking-cat kinematics and gait timing targets for the neurodsl cat (pitch joints only).
-# Read with docs/cat_data.md.  The YAML is the record.
+# Read with docs/reference/cat_data.md.  The YAML is the record.
 neurodsl_target: 1
 kind: kinematics
 name: cat_kinematics_walk

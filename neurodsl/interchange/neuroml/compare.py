@@ -4,7 +4,7 @@
 neurodsl's fixed-step ``euler`` at the same step (pyLEMS integrates with forward Euler), and
 measures the RMS difference of every membrane potential over the run.  For scale it also gives
 the RMS difference between neurodsl's ``euler`` and its ``rk4`` at the same step (the error of
-the method itself).  :func:`table` is the Markdown table ``docs/neuroml.md`` shows, made from the
+the method itself).  :func:`table` is the Markdown table ``docs/reference/neuroml.md`` shows, made from the
 committed record (``records/neuroml/pylems.json``) and checked against the page by a test.
 """
 
@@ -79,7 +79,7 @@ def compare_with_pylems(spec: str | Path, duration_ms: float = 10_000.0, dt_ms: 
 
 
 def table(records: list[dict]) -> str:
-    """The Markdown table of the comparison records (what ``docs/neuroml.md`` shows)."""
+    """The Markdown table of the comparison records (what ``docs/reference/neuroml.md`` shows)."""
     rows = [
         "| network | populations | run | step, method | RMS V, max (mV) | RMS V, median (mV) | worst | "
         "neurodsl euler vs rk4, max (mV) | pyLEMS wall (s) |",
@@ -109,7 +109,7 @@ def page_table(root: str | Path) -> str:
     return table(records)
 
 
-def write_page(root: str | Path, page: str = "docs/neuroml.md") -> None:
+def write_page(root: str | Path, page: str = "docs/reference/neuroml.md") -> None:
     """Put :func:`page_table` between the page's markers."""
     p = Path(root) / page
     text = p.read_text()

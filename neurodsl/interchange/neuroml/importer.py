@@ -12,7 +12,7 @@ NeuroML's own core files are known and skipped), and writes the network as neuro
 * each ``continuousProjection`` from a cell as a synapse, each from a drive's signal cell as a
   target of that drive, in the document's order.
 
-The reading follows neurodsl's export conventions (``docs/neuroml.md``, "Import"); a document
+The reading follows neurodsl's export conventions (``docs/reference/neuroml.md``, "Import"); a document
 written otherwise is refused with a located message, never guessed at.
 """
 

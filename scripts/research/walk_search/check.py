@@ -3,13 +3,13 @@
 One line per start: fall time, mean forward speed after 1 s, gait class, period, duty factors,
 Hildebrand lags, torso roll/pitch ranges, PF phase order (cycles in order / cycles, per leg).
 
-    # the shipped walk, 60 s, the four starts of docs/tuning.md's table (-1: unperturbed)
-    python scripts/walk_search/check.py networks/habu2019_cat.yaml --duration 60 --seeds -1 0 1 2
+    # the shipped walk, 60 s, the four starts of docs/results/walking.md's table (-1: unperturbed)
+    python scripts/research/walk_search/check.py networks/habu2019_cat.yaml --duration 60 --seeds -1 0 1 2
     # ten more starts with 2.5x the noise
-    python scripts/walk_search/check.py networks/habu2019_cat.yaml --duration 60 --noise 0.05 \
+    python scripts/research/walk_search/check.py networks/habu2019_cat.yaml --duration 60 --noise 0.05 \
         --neural-noise 2 --seeds 3 4 5 6 7 8 9 10 11 12
     # another set: a variable file or a search's best.json
-    python scripts/walk_search/check.py networks/habu2019_cat.yaml \
+    python scripts/research/walk_search/check.py networks/habu2019_cat.yaml \
         --variables networks/habu2019_cat.bound.yaml
 """
 

@@ -1,26 +1,26 @@
 """CMA-ES walking search for networks/habu2019_cat.yaml on flat ground (research script, sessions 2-3).
 
 What produced the spec's ground-stage values (the walk), networks/habu2019_cat.bound.yaml and
-networks/habu2019_cat.walk.yaml (the slow walk); docs/tuning.md, "The walking cat", explains the
+networks/habu2019_cat.walk.yaml (the slow walk); docs/results/walking.md, "The walking cat", explains the
 fitness and the gates.
 
     # the bound: rhythm free, no period gate, three starts per candidate, 15 s
-    python scripts/walk_search/explore.py networks/habu2019_cat.yaml runs/search_bound \
-        --start scripts/walk_search/start_bound.json --seeds 0 1 2 --duration 15 --no-period-gate
+    python scripts/research/walk_search/explore.py networks/habu2019_cat.yaml runs/search_bound \
+        --start scripts/research/walk_search/start_bound.json --seeds 0 1 2 --duration 15 --no-period-gate
     # the walk: period gate (0.45-0.8 s) and PF-order gate, two starts, 10 s
-    python scripts/walk_search/explore.py networks/habu2019_cat.yaml runs/search_walk \
-        --start scripts/walk_search/start_walk.json --seeds 0 1 --duration 10
+    python scripts/research/walk_search/explore.py networks/habu2019_cat.yaml runs/search_walk \
+        --start scripts/research/walk_search/start_walk.json --seeds 0 1 --duration 10
 
-    # session 2's last, unfinished search: single steps, four starts (see docs/tuning.md)
-    python scripts/walk_search/explore.py networks/habu2019_cat.yaml runs/search_steps \
-        --start scripts/walk_search/start_stepgate.json --seeds -1 0 1 2 --duration 10 --step-gate
+    # session 2's last, unfinished search: single steps, four starts (see docs/results/walking.md)
+    python scripts/research/walk_search/explore.py networks/habu2019_cat.yaml runs/search_steps \
+        --start scripts/research/walk_search/start_stepgate.json --seeds -1 0 1 2 --duration 10 --step-gate
     # the shipped walk (session 3): single steps and a speed gate, small steps (start_fast.json came from
     # the same gates at --sigma 0.05 --seed 5 from start_gallop.json, best of 10 generations)
-    python scripts/walk_search/explore.py networks/habu2019_cat.yaml runs/search_fast \
-        --start scripts/walk_search/start_fast.json --seeds -1 0 1 2 --duration 10 \
+    python scripts/research/walk_search/explore.py networks/habu2019_cat.yaml runs/search_fast \
+        --start scripts/research/walk_search/start_fast.json --seeds -1 0 1 2 --duration 10 \
         --step-gate --step-power 4 --dist-weight 3 --speed-target 0.45 --sigma 0.02 --seed 7
 
-Check a result from more starts with scripts/walk_search/check.py.
+Check a result from more starts with scripts/research/walk_search/check.py.
 
 Writes OUT/best.json (atomically) after every improvement; one line per generation on stdout.
 The session's runs went through several restarts (from the previous best, other CMA seeds and
