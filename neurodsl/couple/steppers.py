@@ -115,12 +115,12 @@ class CompiledStepper:
 
     def __init__(self, wiring: LoopWiring, function):
         self.wiring = wiring
-        self.args = LockstepArgs(function, wiring)
+        self.lockstep_args = LockstepArgs(function, wiring)
 
     def step(self, state: LoopState, n: int, rec: Recording | None = None) -> tuple[int, bool]:
         """``n`` physics steps of ``state`` (recording into ``rec`` if given); returns (steps done,
         fallen)."""
-        plant, args = self.wiring.plant, self.args
+        plant, args = self.wiring.plant, self.lockstep_args
         body = plant.lockstep_binding()
         done = args.call(state, body, int(n), rec)
         state.t_ms = args.t_ms()
