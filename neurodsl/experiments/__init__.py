@@ -2,6 +2,8 @@
 gait phases and seeds, reported beside the paper's numbers (``neurodsl experiment``,
 ``docs/results/experiments.md``)."""
 
+from .job import RunJob, RunResult
+from .protocols import PROTOCOLS, Protocol
 from .runner import ExperimentResult, run_experiment
 from .spec import Experiment, ExperimentSpec, load_experiment, shipped_experiments
 
@@ -12,4 +14,8 @@ __all__ = [
     "run_experiment",
     "ExperimentResult",
     "shipped_experiments",
+    "RunJob",
+    "RunResult",
+    "Protocol",
+    "PROTOCOLS",
 ]
