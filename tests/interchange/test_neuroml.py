@@ -188,7 +188,7 @@ def test_no_nan_in_export_values(tmp_path):
 def test_pylems_on_one_state_matches_neurodsl_euler_to_round_off():
     """The exported single joint in pyLEMS, every input computed from one state (the synchronous
     schedule), is neurodsl's forward Euler at the same step to round-off; in pyLEMS's own
-    depth-first order it differs by the lag of its update order (docs/neuroml.md)."""
+    depth-first order it differs by the lag of its update order (docs/reference/neuroml.md)."""
     pytest.importorskip("lems")
     pytest.importorskip("pyneuroml")
     from neurodsl.interchange.neuroml.compare import compare_with_pylems
