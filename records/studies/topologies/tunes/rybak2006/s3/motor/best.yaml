@@ -1,0 +1,73 @@
+# neurodsl tune: best after generation 99, fitness 0.837179
+# use with 'neurodsl run SPEC --variables best.yaml', or write a copy of the spec with
+# 'neurodsl tune --apply DIR --to COPY.yaml' (neurodsl.tune.apply_to_spec)
+fitness: 0.8371790038834321
+generation: 99
+network: "networks/rybak2006_cat.yaml"
+variables:
+  k1: 0.01
+  lam: 1.0
+  k_stiff: 1.0
+  l_eq: 1.0
+  ks_BRC: 0.05
+  leq_BRC: 0.95
+  lam_BRC: 1.0
+  ks_SVT: 0.05
+  leq_SVT: 0.95
+  lam_SVT: 1.0
+  ks_SSP: 0.05
+  leq_SSP: 0.95
+  lam_SSP: 1.0
+  ks_BRA: 0.05
+  leq_BRA: 0.95
+  lam_BRA: 1.0
+  ks_BB: 0.05
+  leq_BB: 0.95
+  lam_BB: 1.0
+  ks_TRI: 0.05
+  leq_TRI: 0.95
+  lam_TRI: 1.0
+  ks_IP: 0.05
+  leq_IP: 0.95
+  lam_IP: 1.0
+  ks_BFA: 0.05
+  leq_BFA: 0.95
+  lam_BFA: 1.0
+  ks_VA: 0.05
+  leq_VA: 0.95
+  lam_VA: 1.0
+  ks_TA: 0.05
+  leq_TA: 0.95
+  lam_TA: 1.0
+  ks_BFP: 0.05
+  leq_BFP: 0.95
+  lam_BFP: 1.0
+  ks_GA: 0.05
+  leq_GA: 0.95
+  lam_GA: 1.0
+  d: 1.8488469944286738
+  c_rgf: 0.1819403631940471
+  c_rge: 0.14212644092869092
+  c_pf: 0.36724247378416264
+  tau_rg: 482.6557677840788
+  w_rg_in: 0.36370516789141727
+  w_in_rg: 2.1033792331672387
+  alpha: 0.5963900384382659
+  beta: 0.0038953563714880955
+  w_rg_pf: 1.7624984181268415
+  w_in_pf: 7.562887363575465
+  f_F1: 0.10844760916635916
+  f_F4: 3.7737780332122086
+  f_F5: 0.6874023806553351
+  f_E2: 2.933143455794648
+  f_E3: 3.643397657332011
+  f_E6: 3.9452224747344973
+  h_F1: 3.916101150287464
+  h_F4: 2.941711218980083
+  h_F5: 1.3894459154286802
+  h_E2: 3.4985599270117187
+  h_E3: 2.5746186804976037
+  h_E6: 1.1656860680913894
+  w_Ia: 0.12982236574639242
+  w_inab: 1.6116059606067799
+  w_load: 0.49597664582788314
