@@ -1,19 +1,19 @@
-# The topology study (docs/comparison.md): the paper's 12-neuron CPG, Markin-2016-style PF half-centres
+# The topology study (docs/results/comparison.md): the paper's 12-neuron CPG, Markin-2016-style PF half-centres
 # per joint, the classic two-level CPG, and the paper's CPG coupled by Danner 2017's interlimb
 # interneurons, tuned on equal terms and put through the same experiments; the shipped habu2019_cat
-# values (the long tuning of docs/tuning.md) as the reference row.
+# values (the long tuning of docs/results/walking.md) as the reference row.
 #
 # Equal terms: every topology starts from the same shared values (tunes/compare/start_shared*.yaml),
 # and goes through the same stages with the same budgets, fitness and optimiser seeds 1, 2, 3
 # (tunes/study/<topology>.<stage>.yaml, each runnable alone):
 #   motor      5,000 candidates: open loop on the shipped walk's sensor streams, fitted to its motor pattern
-#   supported  2,016 candidates: flat ground, the body-weight support lowered 60 % -> 30 % -> 10 % -> 0 %
-#   free       1,008 candidates: flat ground, unsupported
+#   supported  2,016 candidates: flat ground, the body-weight support lowered 60 % -> 30 % -> 10 % -> 0 % (one start each)
+#   free       1,008 candidates: flat ground, unsupported (two starts each)
 #   motor_emg  5,000 candidates (side stage, not continued): fitted to cat EMG timing instead
 # The experiments then run on each topology with its best seed's values.
 #
 #   neurodsl compare --study studies/topologies.yaml --out records/studies/topologies --workers 2 --resume
-#   neurodsl compare --study-page records/studies/topologies --page docs/comparison.md
+#   neurodsl compare --study-page records/studies/topologies --page docs/results/comparison.md
 neurodsl_study: 1
 name: topologies
 description: four CPG topologies on the same cat, tuned in the same stages from the same start, and the shipped walk

@@ -126,7 +126,7 @@ class CatCore:
         self.joint_qpos = np.array([model.jnt_qposadr[nid(obj.mjOBJ_JOINT, j)] for j in bl.mj_joints])
         self.joint_dof = np.array([model.jnt_dofadr[nid(obj.mjOBJ_JOINT, j)] for j in bl.mj_joints])
         self.muscles = MuscleModel(spec, model.opt.timestep)
-        self._inv_L = self.muscles.P[1]  # a view: parameter changes show up in lnorm
+        self._inv_L = self.muscles.inv_L_opt  # a view: parameter changes show up in lnorm
         self.release_time = release_time
         self._eq_hold = (
             mujoco.mj_name2id(model, obj.mjOBJ_EQUALITY, "pendulum_hold") if release_time is not None else -1
@@ -172,21 +172,19 @@ class CatCore:
             tl, tv, ctrl, bias = self._views
             mus = self.muscles
             self._binding = LockstepBinding(
-                kernel_args=(
-                    self.model._address,
-                    data._address,
-                    data.sensordata,
-                    self.sensor_adr,
-                    self.nj,
-                    self.nm,
-                    self.nf,
-                    self._inv_L,
-                    tl,
-                    tv,
-                    ctrl,
-                    bias,
-                    self.act0,
-                ),
+                model_address=self.model._address,
+                data_address=data._address,
+                sensordata=data.sensordata,
+                sensor_adr=self.sensor_adr,
+                n_joints=self.nj,
+                n_muscles=self.nm,
+                n_feet=self.nf,
+                inv_L_opt=self._inv_L,
+                ten_length=tl,
+                ten_velocity=tv,
+                ctrl=ctrl,
+                bias=bias,
+                act0=self.act0,
                 excitation=mus.u,
                 activation=mus.act,
                 params=mus.P,

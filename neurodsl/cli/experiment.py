@@ -2,7 +2,7 @@
 
 neurodsl experiment list
 neurodsl experiment run slope --out runs/slope [--workers 2] [--scheduler tcp://host:8786] [--resume]
-neurodsl experiment docs records/experiments/* -o docs/experiments.md
+neurodsl experiment docs records/experiments/* -o docs/results/experiments.md
 """
 
 from __future__ import annotations
@@ -93,7 +93,7 @@ def register(app: typer.Typer) -> None:
                 fresh=force and not resume,
             )
         typer.echo((out / "report.md").read_text())
-        ok = sum(bool(r.get("success")) for r in res.runs)
+        ok = sum(r.success for r in res.runs)
         typer.echo(
             f"{ok}/{len(res.runs)} runs succeeded in {res.wall_s:.0f} s; wrote "
             + ", ".join(str(p) for p in res.files[:3])
@@ -107,7 +107,7 @@ def register(app: typer.Typer) -> None:
         summary_in: List[Path] = typer.Option(
             [],
             "--summary-in",
-            help="also update the generated summary block of these pages (e.g. docs/tuning.md)",
+            help="also update the generated summary block of these pages (e.g. docs/results/walking.md)",
         ),
     ) -> None:
         """The experiments page of the docs, from committed results (every number from them)."""
@@ -127,21 +127,15 @@ def register(app: typer.Typer) -> None:
 
 
 def _bar(enabled: bool, total: int, label: str):
+    """The experiment's progress: runs done of ``total``; yields ``update(done, n)`` (None: no bar)."""
     import contextlib
+
+    from ..core.progress import Progress
 
     @contextlib.contextmanager
     def bar():
-        if not enabled:
-            yield None
-            return
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
-        p = Progress(TextColumn(f"[bold]{label}"), MofNCompleteColumn(), BarColumn(), TimeElapsedColumn())
-        p.start()
-        tid = p.add_task("runs", total=total)
-        try:
-            yield lambda done, n: p.update(tid, completed=done, total=n)
-        finally:
-            p.stop()
+        with Progress(("description", "count", "bar", "elapsed"), enabled=enabled) as p:
+            p.task("runs", total, description=label)
+            yield (lambda done, n: p.step("runs", done, total=n)) if enabled else None
 
     return bar()

@@ -3,7 +3,7 @@ table and the comparison with the paper), ``results.csv`` (a row per run), ``rep
 per variant with success counts such as ``7/8``, beside the paper's result) and the figures.
 
 :func:`summary_table` and :func:`paper_verdict` are the numbers; :func:`report_markdown` renders
-them, and the same function renders ``docs/experiments.md`` from committed ``results.json`` files
+them, and the same function renders ``docs/results/experiments.md`` from committed ``results.json`` files
 (:func:`docs_page`), so no number on that page is typed by hand.
 """
 
@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.outputs import write_atomic
+from ..core.outputs import record_json, write_atomic
 from ..core.paths import record_path
 from ..integrate.results import package_versions
 from .figures import experiment_figures
@@ -37,8 +37,8 @@ def _rows(res) -> list[dict]:
                 "condition": p.condition,
                 "seed": p.seed,
                 "phase": p.phase,
-                "options": {k: v for k, v in p.job.options.items() if k != "error"},
-                **r,
+                "options": {} if p.error is not None else dict(p.job.options),  # unaimed: none applied
+                **r.record(),
             }
         )
     return out
@@ -135,6 +135,14 @@ def _fmt(v, nd=3) -> str:
     return str(v)
 
 
+def _support_text(ex: dict) -> str:
+    """How much of the body weight the runs' harness carried (task option or condition 'support')."""
+    s = (ex.get("options") or {}).get("support")
+    if "support" in (ex.get("conditions") or {}):
+        return ", the body-weight support a condition (a harness; only unsupported runs are walks)"
+    return f", {100 * s:g} % of the body weight supported by a harness (not a walk on its own)" if s else ""
+
+
 def report_markdown(doc: dict, level: int = 1, figure_dir: str | None = None) -> str:
     """The report of one experiment (``doc``: its results.json) as Markdown."""
     h = "#" * level
@@ -147,7 +155,9 @@ def report_markdown(doc: dict, level: int = 1, figure_dir: str | None = None) ->
         f"{doc['n_runs']} runs of {ex['duration_s']:g} s on task '{ex['task']}' "
         f"({ex['repetitions']} per condition: seeds {ex['seeds']}"
         + (f", {ex['phases']} phases of {ex['phase_leg']}'s cycle" if ex.get("phases") else "")
-        + ").",
+        + ")"
+        + _support_text(ex)
+        + ".",
     ]
     if pv:
         verdict = "**reproduced**" if pv["reproduced"] else "**not reproduced**"
@@ -224,7 +234,7 @@ def write_results(res, figures: bool = True) -> list[Path]:
     if figures:
         doc["figures"] = [str(p.relative_to(out)) for p in experiment_figures(res, doc)]
         files += [out / f for f in doc["figures"]]
-    write_atomic(out / "results.json", json.dumps(doc, indent=1, default=str))
+    write_atomic(out / "results.json", record_json(doc))
     write_atomic(out / "results.csv", _csv(doc["runs"]))
     write_atomic(out / "report.md", report_markdown(doc))
     return [out / "results.json", out / "results.csv", out / "report.md"] + files
@@ -269,7 +279,7 @@ def summary_rows(docs: list[tuple[Path, dict]], link: str = "#") -> list[str]:
         pv = doc.get("paper_verdict") or {}
         name = doc["experiment"]["name"]
         rows.append(
-            f"| [{name}]({link}{name.replace('_', '-')}) | {pv.get('claim', '—')} | {_fmt(pv.get('paper'))} "
+            f"| [{name}]({link}{name}) | {pv.get('claim', '—')} | {_fmt(pv.get('paper'))} "
             f"{pv.get('unit', '')} | {_fmt(pv.get('ours'))} | "
             f"{'yes' if pv.get('reproduced') else 'no' if pv else '—'} |"
         )
@@ -277,7 +287,7 @@ def summary_rows(docs: list[tuple[Path, dict]], link: str = "#") -> list[str]:
 
 
 def docs_page(result_dirs: list[Path], title: str, intro: str, figure_root: Path | None = None) -> str:
-    """``docs/experiments.md`` from committed experiment results: every number comes from them."""
+    """``docs/results/experiments.md`` from committed experiment results: every number comes from them."""
     parts = [f"# {title}", "", intro.strip(), ""]
     docs = [(d, load_results(d)) for d in result_dirs]
     parts += summary_rows(docs) + [""]
