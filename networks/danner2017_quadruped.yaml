@@ -9,7 +9,7 @@
 # conductances in nS, as in the file.  The brainstem drive alpha excites the RG-F half-centres
 # (1 nS per unit alpha) and inhibits V0D (7.5), V0V (1.5) and the forelimbs' V0D-diag (7.5); a
 # tonic drive of 1 nS excites every RG-E.  `neurodsl sweep` over alpha gives the gaits
-# (docs/danner.md).
+# (docs/results/danner.md).
 #
 # Names: Danner's file -> this network (per limb; L/R and hind/front become the instance):
 #   RGF_NaP, RGE_NaP -> RG-F, RG-E       InF, InE -> In-F, In-E
@@ -18,7 +18,7 @@
 #   forelimbs only: InFront -> In-fh     V0D_diag -> V0D-diag
 # The variables keep the file's names (RGFtoV0D, V0DtoRGF, ...), so its ablations read the same
 # (`--set inV0VtoRGF=0`).  The simulator's Ornstein-Uhlenbeck noise current (sigma 0.005 pA by
-# default) is not modelled (docs/danner.md says what it changes).
+# default) is not modelled (docs/results/danner.md says what it changes).
 neurodsl: 1
 name: danner2017_quadruped
 description: >-

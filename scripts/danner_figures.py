@@ -1,4 +1,4 @@
-"""Regenerate docs/danner.md's figures and its table: the alpha sweep up and down (Danner et al.
+"""Regenerate docs/results/danner.md's figures and its table: the alpha sweep up and down (Danner et al.
 2017's protocol) and the four limbs' rhythm generators in each gait.
 
     python scripts/danner_figures.py            # about 2 minutes
@@ -14,7 +14,7 @@ Runs, in a scratch folder:
 and writes docs/img/danner/sweep.png (the sweep's own figure), docs/img/danner/sweep.json (its
 record, which the page's table is generated from), docs/img/danner/gaits.png, the connectivity
 views coupling.png and circuit_LF.png (``neurodsl graph``), and the table
-between the markers in docs/danner.md (``tests/reproduction/test_danner2017.py`` checks that the
+between the markers in docs/results/danner.md (``tests/reproduction/test_danner2017.py`` checks that the
 page's table is the record's).
 """
 
@@ -30,7 +30,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 OUT = ROOT / "docs" / "img" / "danner"
-PAGE = ROOT / "docs" / "danner.md"
+PAGE = ROOT / "docs" / "results" / "danner.md"
 SPEC = "networks/danner2017_quadruped.yaml"
 COMMON = ["--variable", "alpha", "--threshold", "0.1", "--neural-noise", "0.01"]
 
@@ -139,8 +139,10 @@ def main() -> None:
         record["spec"] = SPEC
         (OUT / "sweep.json").write_text(json.dumps(record, indent=1) + "\n")
         gaits_figure(gaits, OUT / "gaits.png")
-    neurodsl("graph", SPEC, "--view", "coupling", "-o", str(OUT / "coupling.png"))
-    neurodsl("graph", SPEC, "--view", "circuit", "--instance", "LF", "-o", str(OUT / "circuit_LF.png"))
+    neurodsl("graph", "--force", SPEC, "--view", "coupling", "-o", str(OUT / "coupling.png"))
+    neurodsl(
+        "graph", "--force", SPEC, "--view", "circuit", "--instance", "LF", "-o", str(OUT / "circuit_LF.png")
+    )
     write_table(record)
     print(
         f"wrote {OUT}/: sweep.png, sweep.json, gaits.png, coupling.png, circuit_LF.png; the table of "

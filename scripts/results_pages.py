@@ -11,7 +11,7 @@ What each part is and which record it comes from (the page's own test checks it 
 * ``docs/results/comparison.md`` — the study's block, from ``records/studies/topologies/study.json``
   (``neurodsl compare --study-page``);
 * ``docs/reference/neuroml.md`` — the pyLEMS table, from ``records/neuroml/*.json``;
-* ``docs/danner.md`` — the sweep's table, from ``docs/img/danner/sweep.json``;
+* ``docs/results/danner.md`` — the sweep's table, from ``docs/img/danner/sweep.json``;
 * ``docs/results/walking.md`` — the rows of "Where the robust walk stands" from the experiments'
   records and ``records/tunes/habu_walk_robust2/experiments.json`` (checked, not written:
   ``scripts/robust_table.py`` prints them).
@@ -58,7 +58,7 @@ def pages(root: Path = ROOT) -> dict[Path, str]:
     out[neuroml] = _between(neuroml.read_text(encoding="utf-8"), PAGE_MARKS, page_table(root))
     danner = _script("danner_figures")
     sweep = json.loads((root / "docs/img/danner/sweep.json").read_text(encoding="utf-8"))
-    page = root / "docs/danner.md"
+    page = root / "docs/results/danner.md"
     out[page] = _between(
         page.read_text(encoding="utf-8"), (danner.TABLE_START, danner.TABLE_END), danner.table(sweep)
     )

@@ -3,7 +3,7 @@
     python scripts/attack --root /tmp/attack --out records/attack/summary.json
 
 Each case is a command line with what it must do; ``runner.py`` says how a case is run and what
-counts as a finding.  ``docs/reliability.md`` reports the counts (``records/attack/summary.json``).
+counts as a finding.  ``docs/design/reliability.md`` reports the counts (``records/attack/summary.json``).
 """
 
 import argparse

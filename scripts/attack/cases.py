@@ -1,4 +1,4 @@
-"""The attack's cases, by category (``python scripts/attack`` runs them; ``docs/reliability.md``)."""
+"""The attack's cases, by category (``python scripts/attack`` runs them; ``docs/design/reliability.md``)."""
 
 from __future__ import annotations
 

@@ -9,9 +9,6 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 GROUPS = ("guide", "reference", "design", "results")
-#: pages edited on another branch while the docs were regrouped; they move to results/ and design/
-#: once it is merged (their links are theirs until then)
-ELSEWHERE = {"danner.md": "results", "reliability.md": "design"}
 PAGES = sorted((ROOT / "docs").rglob("*.md")) + [ROOT / "README.md"]
 LINK = re.compile(r"\]\(([^)\s]+)\)")
 
@@ -26,15 +23,13 @@ def _anchors(page: Path) -> set[str]:
 
 
 def test_every_page_is_in_a_group():
-    loose = [p.name for p in (ROOT / "docs").glob("*.md") if p.name not in ELSEWHERE]
+    loose = [p.name for p in (ROOT / "docs").glob("*.md")]
     assert not loose, f"pages outside docs/{{{','.join(GROUPS)}}}/: {loose}"
     assert {p.parent.name for p in (ROOT / "docs").glob("*/*.md")} == set(GROUPS)
 
 
 @pytest.mark.parametrize("page", PAGES, ids=[p.relative_to(ROOT).as_posix() for p in PAGES])
 def test_relative_links_resolve(page):
-    if page.name in ELSEWHERE and page.parent.name == "docs":
-        pytest.skip("edited on another branch: its links move with it")
     bad = []
     for target in LINK.findall(page.read_text(encoding="utf-8")):
         if re.match(r"^[a-z]+:", target):

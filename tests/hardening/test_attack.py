@@ -1,6 +1,6 @@
 """Bad input as a careless or hostile user gives it, through the command line: every case ends with
 a clear message and a non-zero exit — never a traceback, a hang, a crash, or exit 0 with a wrong
-result — and leaves no partial output behind (``docs/reliability.md``)."""
+result — and leaves no partial output behind (``docs/design/reliability.md``)."""
 
 import os
 import signal

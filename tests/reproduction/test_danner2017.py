@@ -233,7 +233,7 @@ def _check_published_facts(rows, step, without_gait=0):
 def coarse(cn):
     """Up then down over 0.02..1.05 in 24 values (a step 4.3 times the paper's), 8 s each (4 s
     transient).  (At 12 values the first step down from the bound, 0.094, lands the network in a
-    small-amplitude oscillation with the hind RG-F always above 0.1: no gait; docs/danner.md.)"""
+    small-amplitude oscillation with the hind RG-F always above 0.1: no gait; docs/results/danner.md.)"""
     return _sweep(cn, np.linspace(0.02, 1.05, 24), 8000.0, 4000.0)
 
 
@@ -272,13 +272,13 @@ def test_gaits_frequencies_and_hysteresis_at_the_papers_resolution(cn):
     """100 values up and down, 20 s each (10 s discarded), as Danner's bifurcation diagrams."""
     rows = _sweep(cn, np.linspace(0.02, 1.05, 100), 20000.0, 10000.0)
     # one value may have no gait: at the end of the way down (alpha 0.02) the right forelimb steps
-    # twice per cycle of the others (docs/danner.md)
+    # twice per cycle of the others (docs/results/danner.md)
     a_up, a_down, band = _check_published_facts(rows, (1.05 - 0.02) / 99, without_gait=1)
     assert a_up - a_down > 3 * (1.05 - 0.02) / 99  # a band of several steps, not one value's noise
 
 
 def test_the_pages_table_is_the_sweeps_record():
-    """docs/danner.md's table is generated from the committed record of its sweep."""
+    """docs/results/danner.md's table is generated from the committed record of its sweep."""
     import json
     import sys
 
@@ -286,7 +286,7 @@ def test_the_pages_table_is_the_sweeps_record():
     from danner_figures import TABLE_END, TABLE_START, table
 
     record = json.loads((ROOT / "docs" / "img" / "danner" / "sweep.json").read_text())
-    page = (ROOT / "docs" / "danner.md").read_text()
+    page = (ROOT / "docs" / "results" / "danner.md").read_text()
     shown = page[page.index(TABLE_START) + len(TABLE_START) : page.index(TABLE_END)].strip()
     assert shown == table(record)
     _check_published_facts(
