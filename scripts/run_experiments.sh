@@ -24,4 +24,4 @@ for n in "${names[@]}"; do
   echo "$n: $(( $(date +%s) - t0 )) s"
 done
 echo "all: $(( $(date +%s) - start )) s"
-"$NEURODSL" experiment docs records/experiments/* -o docs/results/experiments.md --summary-in docs/results/walking.md
+"$NEURODSL" experiment docs records/experiments/* -o docs/results/experiments.md --force --summary-in docs/results/walking.md

@@ -25,7 +25,10 @@ NETS = {
 
 def graph(*args) -> None:
     r = subprocess.run(
-        [sys.executable, "-m", "neurodsl", "graph", *map(str, args)], capture_output=True, text=True, cwd=ROOT
+        [sys.executable, "-m", "neurodsl", "graph", "--force", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
     )  # the page's file:line relative to the repository
     if r.returncode:
         sys.exit(r.stderr)

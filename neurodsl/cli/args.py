@@ -65,13 +65,22 @@ def _value(text: str):
 FORCE_HELP = "write over what the output holds already (refused without it)"
 
 
-def fresh_output(out: Path | None, force: bool, option: str = "--out") -> None:
+def fresh_output(out: Path | None, force: bool, option: str = "--out", folder: bool = True) -> None:
     """The one overwrite policy of every writing command: an output that holds something already —
     a folder with files in it (its lock file aside), or a file — is refused unless ``--force``; a
-    command that continues its own work (``--resume``) does not call this."""
-    if out is None or force:
+    command that continues its own work (``--resume``) does not call this.  ``folder``: the output
+    is a folder (a file there is refused, also with ``--force``), else a file (a folder is refused)."""
+    if out is None:
         return
     out = Path(out)
+    if folder and out.exists() and not out.is_dir():
+        raise SpecError(
+            f"{option} {out}: exists and is a file, not a directory; choose another output directory"
+        )
+    if not folder and out.is_dir():
+        raise SpecError(f"{option} {out}: is a directory; give the name of the file to write")
+    if force:
+        return
     if out.is_dir():
         held = sorted(p.name for p in out.iterdir() if p.name != LOCK_NAME)
         if held:

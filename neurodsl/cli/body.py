@@ -188,7 +188,7 @@ def body_cmd(
     """Total mass, segments, joints with ranges, and muscles of a body spec."""
     from ..body.spec import load_body
 
-    fresh_output(mjcf_out, force, "--mjcf")
+    fresh_output(mjcf_out, force, "--mjcf", folder=False)
     spec = load_body(find_input(bodyspec, "body"))
     if mjcf_out is not None:
         from dm_control import mjcf

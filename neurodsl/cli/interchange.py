@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+import os
 from pathlib import Path
 
 import typer
@@ -71,7 +73,7 @@ def import_(
 
     if not document.exists():
         raise SpecError(f"{document}: no such file")
-    fresh_output(out, force, "-o")
+    fresh_output(out, force, "-o", folder=False)
     spec = import_document(document)
     ensure_dir(out.parent if str(out.parent) else Path("."))
     y = YAML()
@@ -79,12 +81,21 @@ def import_(
     buf = io.StringIO()
     buf.write(f"# neurodsl spec imported from {document.name}\n")
     y.dump(spec, buf)
-    write_atomic(out, buf.getvalue())
-    try:
-        load_network(out)  # what was written must load
-    except SpecError:
-        out.unlink(missing_ok=True)
-        raise
+    check = out.with_name(f".{out.stem}.import{os.getpid()}{out.suffix}")
+    try:  # what is written must load: checked beside it, then put in place (a file replaced stays if not)
+        write_atomic(check, buf.getvalue())
+        try:
+            load_network(check)
+        except SpecError as e:  # located in the file that was to be written
+            raise SpecError(
+                [
+                    dataclasses.replace(d, file=str(out) if d.file == str(check) else d.file)
+                    for d in e.diagnostics
+                ]
+            ) from None
+        os.replace(check, out)
+    finally:
+        check.unlink(missing_ok=True)
     typer.echo(f"wrote {out} ({len(spec.get('populations', {}))} populations)")
 
 

@@ -83,7 +83,7 @@ def graph(
         raise SpecError(f"{out}: unknown graph format '{out.suffix or '(none)'}' (use {', '.join(FORMATS)})")
     if len(specs) > 2:
         raise SpecError(f"graph takes one network spec, or two for --view diff (got {len(specs)})")
-    fresh_output(out, force, "-o")
+    fresh_output(out, force, "-o", folder=False)
     if len(specs) == 2 and view not in (None, "diff"):
         raise SpecError(f"two specs are compared by --view diff, not --view {view}")
     if view == "diff" and len(specs) == 1 and out.suffix.lower() != ".html":

@@ -103,7 +103,7 @@ def _apply(apply: Path, to: Optional[Path], network: Optional[Path], force: bool
 
     if to is None:
         raise SpecError("--apply needs --to FILE (the copy of the network spec to write)")
-    fresh_output(to, force, "--to")
+    fresh_output(to, force, "--to", folder=False)
     spec = find_input(network, "network") if network is not None else best_network(apply)
     p = apply_to_spec(spec, apply, to)
     typer.echo(f"wrote {p} with the best values of {apply} (network {spec})")

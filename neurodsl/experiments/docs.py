@@ -20,7 +20,8 @@ results committed in `records/experiments/NAME/` (`results.json`, `results.csv`,
 figures).  A result is a rate: every condition is run from several seeds and, for the pendulum and
 the step, at several phases of the gait cycle (the perturbation aimed at a phase of LF's cycle from
 a reference run of the same start; a bob that misses is a failed run, not a success).  This page is
-generated from those files by `neurodsl experiment docs records/experiments/* -o docs/results/experiments.md`;
+generated from those files by
+`neurodsl experiment docs records/experiments/* -o docs/results/experiments.md --force`;
 no number here is typed by hand.
 """
 

@@ -123,14 +123,14 @@ def test_variables_file_then_set(tmp_path):
     v = json.loads((out / "run.json").read_text())["variables"]
     assert v["d"] == 2.2 and v["alpha"] == 0.5
     vf.write_text("d: fast\n")
-    r = cli("run", SPEC, "--duration", "0.05", "--out", out, "--variables", vf)
+    r = cli("run", SPEC, "--duration", "0.05", "--out", tmp_path / "run2", "--variables", vf)
     assert (
         r.returncode == 2
         and "v.yaml:1:4: d: expected a finite number" in r.stderr
         and "Traceback" not in r.stderr
     )
     vf.write_text("dd: 2.0\n")
-    r = cli("run", SPEC, "--duration", "0.05", "--out", out, "--variables", vf)
+    r = cli("run", SPEC, "--duration", "0.05", "--out", tmp_path / "run3", "--variables", vf)
     assert r.returncode == 2 and "did you mean 'd'" in r.stderr and "Traceback" not in r.stderr
 
 
