@@ -4,6 +4,8 @@
         --duration 10 --out runs/compare
     neurodsl compare networks/markin2016_cat.yaml networks/habu2019_cat.yaml --task flat --tune-budget 400 \
         --set w_Ia=0.3 --set w_load=1.0 --out runs/c2
+    neurodsl compare networks/markin2010_limb.yaml networks/habu2019_cat.yaml \
+        --variables habu2019_cat=networks/habu2019_cat.suspended.yaml --out runs/c3
 
 Writes DIR/compare.md, compare.csv, compare.json and compare_*.png (see ``neurodsl.compare.run``).
 """
@@ -15,7 +17,7 @@ from typing import List
 
 import typer
 
-from ..core.errors import SpecError
+from ..core.errors import SpecError, did_you_mean
 from ..core.paths import find_input
 from .args import FORCE_HELP, count, fresh_output, parse_sets, seconds
 from .args import workers as workers_arg
@@ -41,15 +43,21 @@ def register(app: typer.Typer) -> None:
         ),
         out: Path = typer.Option(None, "--out", "-o", help="directory for the tables and figures"),
         transient: str = typer.Option(
-            "2", "--transient", help="time ignored by the metrics: seconds, or with a unit"
+            None,
+            "--transient",
+            help="time ignored by the metrics: seconds, or with a unit (default: 2 s, at most a third "
+            "of the run)",
         ),
         workers: int = typer.Option(1, "--workers", "-j", help="worker processes for the tuning"),
         figures: bool = typer.Option(True, help="write the figures"),
         set_: List[str] = typer.Option(
             [], "--set", help="NAME=VALUE for every spec that has the variable (repeatable)"
         ),
-        variables_file: Path = typer.Option(
-            None, "--variables", help="variable file: its values for every spec that has the variable"
+        variables_files: List[str] = typer.Option(
+            [],
+            "--variables",
+            help="FILE: a variable file's values for every spec that has the variable; SPEC=FILE: for "
+            "that spec only (the stem of its file name; repeatable)",
         ),
         study: Path = typer.Option(
             None, "--study", help="a study file: topologies, their tunings, experiments"
@@ -66,8 +74,6 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Compare CPG topologies on the same body, task and metrics (table + figures); with --study,
         the topology study: each topology with its tuned values through the same experiments."""
-        from ..compare.run import compare
-
         if study_page is not None:
             return _study_page(study_page, page)
         if study is not None:
@@ -75,30 +81,60 @@ def register(app: typer.Typer) -> None:
         if not specs or out is None:
             raise SpecError("compare: give network specs and --out (or --study FILE --out DIR)")
         fresh_output(out, force)
-
-        duration, transient = seconds(duration), seconds(transient, "--transient", allow_zero=True)
-        if transient >= duration:
-            raise SpecError(
-                f"--transient: {transient:g} s is not shorter than --duration ({duration:g} s): nothing "
-                "would be left to compare"
-            )
-        tune_budget = count(tune_budget, "--tune-budget", 0, MAX_TUNE_BUDGET)
-        workers = workers_arg(workers)
-        values = parse_sets(set_, variables_file)
-        specs = [find_input(p, "network") for p in specs]
-        res = compare(
-            specs,
-            task=task,
-            duration=duration,
-            tune_budget=tune_budget,
-            out=out,
-            transient=transient,
-            workers=workers,
-            figures=figures,
-            variables=values,
+        _side_by_side(
+            specs, task, duration, tune_budget, out, transient, workers, figures, set_, variables_files
         )
-        typer.echo((out / "compare.md").read_text())
-        typer.echo("wrote " + ", ".join(str(p) for p in res.files))
+
+
+def _side_by_side(specs, task, duration, tune_budget, out, transient, workers, figures, sets, files) -> None:
+    """``neurodsl compare SPEC... --out DIR``: the specs on one task, one table."""
+    from ..compare.run import compare
+
+    duration, transient = seconds(duration), seconds(transient, "--transient", allow_zero=True)
+    if transient is None:
+        transient = min(2.0, duration / 3.0)
+    elif transient >= duration:
+        raise SpecError(
+            f"--transient: {transient:g} s is not shorter than --duration ({duration:g} s): nothing "
+            "would be left to compare"
+        )
+    tune_budget = count(tune_budget, "--tune-budget", 0, MAX_TUNE_BUDGET)
+    workers = workers_arg(workers)
+    specs = [find_input(p, "network") for p in specs]
+    shared, scoped = _variable_files(files, [Path(p).stem for p in specs])
+    res = compare(
+        specs,
+        task=task,
+        duration=duration,
+        tune_budget=tune_budget,
+        out=out,
+        transient=transient,
+        workers=workers,
+        figures=figures,
+        variables={**shared, **parse_sets(sets)},
+        variables_for=scoped,
+    )
+    typer.echo((out / "compare.md").read_text())
+    typer.echo("wrote " + ", ".join(str(p) for p in res.files))
+
+
+def _variable_files(items: list[str], stems: list[str]) -> tuple[dict, dict]:
+    """``--variables FILE`` (every spec) and ``--variables SPEC=FILE`` (one spec, by stem)."""
+    from ..lang.varfile import load_variables
+
+    shared, scoped = {}, {}
+    for item in items:
+        name, sep, path = item.partition("=")
+        if sep and name in stems:
+            scoped.setdefault(name, {}).update(load_variables(Path(path)))
+        elif sep and not Path(item).exists():
+            raise SpecError(
+                f"--variables {item}: no spec named '{name}' (the specs: {', '.join(stems)})"
+                + did_you_mean(name, stems)
+            )
+        else:
+            shared.update(load_variables(Path(item)))
+    return shared, scoped
 
 
 def _study(

@@ -227,39 +227,63 @@ def compare(
     workers: int | None = 1,
     figures: bool = True,
     variables: dict[str, float] | None = None,
+    variables_for: dict[str, dict[str, float]] | None = None,
 ) -> ComparisonResult:
     """Run every spec on its body in ``task`` and tabulate :data:`COLUMNS` (see the module doc).
 
     ``variables``: values set in every spec that has a variable of that name (e.g. the feedback
     gains ``w_Ia``, ``w_load`` of both cat specs); fixed, not tuned, with ``tune_budget``.  A name
-    that no spec has is an error."""
+    that no spec has is an error.  ``variables_for``: values for one spec only, by the stem of its
+    file name (``{"habu2019_cat": {...}}``), over ``variables``; each must be a variable of it."""
     if task not in ("suspended", "flat"):
         raise SpecError(f"compare: unknown task '{task}' (choose suspended or flat)")
     if not specs:
         raise SpecError("compare: give at least one network spec")
     transient = min(transient, duration / 3.0)  # short runs keep two thirds for the metrics
     out_dir = Path(out) if out is not None else None
+    values = (dict(variables or {}), dict(variables_for or {}))
     if out_dir is None:
-        return _compare(specs, task, duration, tune_budget, None, transient, workers, figures, variables)
+        return _compare(specs, task, duration, tune_budget, None, transient, workers, figures, values)
 
     with claim(out_dir, "neurodsl compare"):  # one comparison per directory
-        return _compare(specs, task, duration, tune_budget, out_dir, transient, workers, figures, variables)
+        return _compare(specs, task, duration, tune_budget, out_dir, transient, workers, figures, values)
 
 
-def _compare(
-    specs, task, duration, tune_budget, out_dir, transient, workers, figures, variables
-) -> ComparisonResult:
-    rows, details, runs = [], [], []
-
-    nets = [load_network(Path(sp)) for sp in specs]
-    given = dict(variables or {})
+def _checked_values(specs, nets, given: dict, scoped: dict) -> list[dict]:
+    """Each spec's fixed values: those of ``given`` it has, then its own of ``scoped`` (by stem)."""
     known = set().union(*(set(n.variables) for n in nets))
     bad = [k for k in given if k not in known]
     if bad:
         raise SpecError(f"compare: no spec has a variable '{bad[0]}'" + did_you_mean(bad[0], sorted(known)))
-    for sp, net in zip(specs, nets):
+    stems = [Path(sp).stem for sp in specs]
+    for stem in scoped:
+        if stem not in stems:
+            raise SpecError(
+                f"compare: --variables {stem}=...: no spec named {stem} (the specs: {', '.join(stems)})"
+                + did_you_mean(stem, stems)
+            )
+    out = []
+    for stem, net in zip(stems, nets):
+        own = scoped.get(stem, {})
+        bad = [k for k in own if k not in net.variables]
+        if bad:
+            raise SpecError(
+                f"compare: --variables {stem}=...: {stem} has no variable '{bad[0]}'"
+                + did_you_mean(bad[0], sorted(net.variables))
+            )
+        out.append({**{k: float(v) for k, v in given.items() if k in net.variables}, **own})
+    return out
+
+
+def _compare(
+    specs, task, duration, tune_budget, out_dir, transient, workers, figures, values
+) -> ComparisonResult:
+    rows, details, runs = [], [], []
+
+    nets = [load_network(Path(sp)) for sp in specs]
+    given, scoped = values
+    for sp, net, fixed in zip(specs, nets, _checked_values(specs, nets, given, scoped)):
         path = Path(sp)
-        fixed = {k: float(v) for k, v in given.items() if k in net.variables}
         variables, tuned = (dict(fixed) or None), "no"
         if tune_budget:
             if uses_limb(net):
@@ -293,7 +317,14 @@ def _compare(
     res = ComparisonResult(rows, details, out_dir)
     if out_dir is not None:
         res.files += write_tables(
-            rows, details, out_dir, task=task, duration=duration, tune_budget=tune_budget, variables=given
+            rows,
+            details,
+            out_dir,
+            task=task,
+            duration=duration,
+            tune_budget=tune_budget,
+            variables=given,
+            variables_for={k: len(v) for k, v in scoped.items()},
         )
         if figures:
             res.files += plot_comparison(rows, runs, out_dir, transient=transient)

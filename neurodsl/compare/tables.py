@@ -97,6 +97,7 @@ def write_tables(rows: list[dict], details: list[dict], out: Path, **meta) -> li
             if meta.get("variables")
             else ""
         )
+        + "".join(f"; {k}: {n} values of its own" for k, n in (meta.get("variables_for") or {}).items())
         + ")",
         "",
         "| metric | " + " | ".join(r["spec"] for r in rows) + " |",
