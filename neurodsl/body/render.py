@@ -7,16 +7,26 @@ with nothing set, ``neurodsl.body`` picks ``egl`` when it is imported, before Mu
 
 The default camera ``cat/track`` (mode ``trackcom``) looks at the cat from its right side and
 follows its centre of mass; ``cat/side`` is fixed to the torso.
+
+A video is rendered at its frame rate only (a frame every ``round(1 / (fps dt))`` physics steps),
+on the GPU where EGL has one, on a software OpenGL without multisampling (:mod:`.glinfo`), encoded
+with x264's ``veryfast`` preset, and written whole or not at all (into a part file beside it,
+put in place when the video is complete).  A :class:`Recorder` counts the time it spends, so that
+a run's real-time factor is the simulation's (:meth:`Recorder.account`).
 """
 
 from __future__ import annotations
 
+import contextlib
+import os
+import time
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
 from ..core.outputs import save_figure
+from .glinfo import is_software, make_renderer
 from .spec import load_body
 
 __all__ = ["Recorder", "render_run", "snapshot", "leg_diagram"]
@@ -26,7 +36,10 @@ class Recorder:
     """Renders frames of a (model, data) pair with ``mujoco.Renderer``.
 
     With ``stream_to`` (an ``.mp4`` or ``.gif`` path) frames go straight to the encoder (constant
-    memory for long runs); otherwise they are kept in :attr:`frames` until :meth:`write`.
+    memory for long runs), into a part file that :meth:`close` puts in place; otherwise they are
+    kept in :attr:`frames` until :meth:`write`.  ``quality``: ``"auto"`` (a software OpenGL renders
+    with less, :mod:`.glinfo`) or ``"full"`` (the model's own settings).  :attr:`seconds` and
+    :attr:`n_frames`: the time spent filming and the frames filmed.
     """
 
     def __init__(
@@ -37,29 +50,35 @@ class Recorder:
         camera: str = "cat/track",
         stream_to: str | Path | None = None,
         fps: float = 30,
+        quality: str = "auto",
     ):
         import mujoco
 
         self.model = model
-        self.renderer = mujoco.Renderer(model, height=height, width=width)
+        self.renderer, self.gl_renderer = make_renderer(model, width, height, quality)
         self.camera = camera
         self.option = mujoco.MjvOption()
         self.option.flags[mujoco.mjtVisFlag.mjVIS_TENDON] = True
         self.frames: list[np.ndarray] = []
+        self.fps, self.seconds, self.n_frames = float(fps), 0.0, 0
         self._writer = None
-        self.path = None
+        self.path = self._part = None
         if stream_to is not None:
             self.path = Path(stream_to)
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._writer = _open_writer(self.path, fps)
+            self._part = self.path.with_name(f".{self.path.stem}.part{os.getpid()}{self.path.suffix}")
+            self._writer = _open_writer(self._part, fps)
 
     def frame(self, data) -> np.ndarray:
+        t0 = time.perf_counter()
         self.renderer.update_scene(data, camera=self.camera, scene_option=self.option)
         img = self.renderer.render()
         if self._writer is not None:
             self._writer.append_data(img)
         else:
             self.frames.append(img.copy())
+        self.seconds += time.perf_counter() - t0
+        self.n_frames += 1
         return img
 
     def write(self, path: str | Path, fps: float = 30) -> Path:
@@ -76,13 +95,49 @@ class Recorder:
                 w.append_data(f)
         return p
 
-    def close(self) -> Path | None:
-        """Finish a streamed video and free the renderer; returns the streamed path."""
-        if self._writer is not None:
-            self._writer.close()
-            self._writer = None
-        self.renderer.close()
+    def close(self, keep: bool = True) -> Path | None:
+        """Finish a streamed video (put in place; ``keep=False``: dropped, what was at its path
+        stays) and free the renderer; returns the streamed path."""
+        try:
+            if self._writer is not None:
+                t0 = time.perf_counter()
+                self._writer.close()
+                self.seconds += time.perf_counter() - t0
+                self._writer = None
+                if keep:
+                    os.replace(self._part, self.path)
+        finally:
+            if self._part is not None:
+                with contextlib.suppress(OSError):
+                    self._part.unlink()
+            self.renderer.close()
         return self.path
+
+    def summary(self) -> dict:
+        """What ``run.json`` records of the filming."""
+        return {
+            "frames": self.n_frames,
+            "fps": self.fps,
+            "wall_s": self.seconds,
+            "renderer": self.gl_renderer,
+            "software": is_software(self.gl_renderer),
+        }
+
+    def account(self, meta: dict) -> dict:
+        """A run's ``run.json`` with the filming apart: ``wall_time_s`` and ``real_time_factor`` of
+        the simulation alone, ``filming`` (:meth:`summary`)."""
+        sim = max(float(meta["wall_time_s"]) - self.seconds, 1e-9)
+        meta.update(wall_time_s=sim, real_time_factor=float(meta["duration_s"]) / sim, filming=self.summary())
+        return meta
+
+    def describe(self) -> str:
+        """``91 frames in 6.2 s (2.0 s per second of video; llvmpipe ..., software)``"""
+        per = self.seconds / (self.n_frames / self.fps) if self.n_frames else 0.0
+        kind = "software" if is_software(self.gl_renderer) else "hardware"
+        return (
+            f"{self.n_frames} frames in {self.seconds:.1f} s ({per:.1f} s per second of video; "
+            f"{self.gl_renderer}, {kind})"
+        )
 
 
 def _open_writer(p: Path, fps: float):
@@ -90,7 +145,9 @@ def _open_writer(p: Path, fps: float):
 
     if p.suffix.lower() == ".gif":
         return imageio.get_writer(p, mode="I", duration=1.0 / fps, loop=0)
-    return imageio.get_writer(p, fps=fps, codec="libx264", quality=7, macro_block_size=8)
+    return imageio.get_writer(
+        p, fps=fps, codec="libx264", quality=7, macro_block_size=8, output_params=["-preset", "veryfast"]
+    )
 
 
 def render_run(
@@ -121,28 +178,38 @@ def render_run(
     cat = FastCat(body, task, **(task_params or {}))
     every = max(1, int(round(1.0 / (fps * cat.dt))))
     rec = Recorder(
-        cat.model, width, height, camera, stream_to=None if still else out, fps=1.0 / (every * cat.dt)
+        cat.model,
+        width,
+        height,
+        camera,
+        stream_to=None if still else out,
+        fps=1.0 / (every * cat.dt),
+        quality="full" if still else "auto",
     )
     rng = np.random.default_rng(seed)
     s = np.empty(cat.n_sensors)
     n_steps = int(round(duration / cat.dt))
     u = np.zeros(cat.n_muscles)
-    for k in range(n_steps):
-        if callable(excitation):
-            u[:] = excitation(cat.time, cat.read_sensors(s))
-        elif isinstance(excitation, str):
-            if k % 100 == 0:
-                u[:] = rng.uniform(0.0, 0.5, cat.n_muscles)
-        else:
-            u[:] = excitation if excitation is not None else 0.0
-        cat.set_excitation(u)
-        cat.step()
-        if not still and k % every == 0:
+    done = False
+    try:
+        for k in range(n_steps):
+            if callable(excitation):
+                u[:] = excitation(cat.time, cat.read_sensors(s))
+            elif isinstance(excitation, str):
+                if k % 100 == 0:
+                    u[:] = rng.uniform(0.0, 0.5, cat.n_muscles)
+            else:
+                u[:] = excitation if excitation is not None else 0.0
+            cat.set_excitation(u)
+            cat.step()
+            if not still and k % every == 0:
+                rec.frame(cat.data)
+        if still:
             rec.frame(cat.data)
-    if still:
-        rec.frame(cat.data)
-        rec.write(out)
-    rec.close()
+            rec.write(out)
+        done = True
+    finally:
+        rec.close(keep=done)
     return out
 
 
@@ -164,7 +231,7 @@ def snapshot(
     cat = FastCat(body, task, **(task_params or {}))
     cat.set_excitation(np.full(cat.n_muscles, excitation))
     cat.step(int(round(settle / cat.dt)))
-    rec = Recorder(cat.model, width, height, camera)
+    rec = Recorder(cat.model, width, height, camera, quality="full")
     rec.frame(cat.data)
     p = rec.write(out)
     rec.close()

@@ -249,10 +249,12 @@ def render_cmd(
     width, height = count(width, "--width", 16, 4096), count(height, "--height", 16, 4096)
     if out.suffix.lower() not in (".mp4", ".gif", ".png"):
         raise SpecError(f"--out {out}: use a .mp4, .gif or .png file name")
-    fresh_output(out, force)
+    fresh_output(out, force, folder=False)
     if bodyspec is not None and bodyspec.is_dir():
-        p = replay_run(bodyspec, out, camera=camera)
-        typer.echo(f"wrote {p} (replayed {bodyspec}, the same trajectory as its traces)")
+        rec = replay_run(bodyspec, out, camera=camera)
+        typer.echo(
+            f"wrote {out} (replayed {bodyspec}, the same trajectory as its traces; filmed {rec.describe()})"
+        )
         return
     spec = load_body(None if bodyspec is None else find_input(bodyspec, "body"))
     ex = _excitation_arg(excitation)
@@ -277,10 +279,11 @@ def register(app: typer.Typer) -> None:
     app.command("render")(render_cmd)
 
 
-def replay_run(run_dir: Path, out: Path, camera: str = "cat/track", fps: float = 30.0) -> Path:
+def replay_run(run_dir: Path, out: Path, camera: str = "cat/track", fps: float = 30.0):
     """Re-run a closed-loop run from its ``run.json`` (spec, variables, task, seed, noise) and film
-    it; the re-run must end where the recorded one did (a closed-loop run is deterministic), else
-    the run directory does not describe its run and nothing is written."""
+    it into ``out``; the re-run must end where the recorded one did (a closed-loop run is
+    deterministic), else the run directory does not describe its run and nothing is written.
+    Returns the :class:`~neurodsl.body.render.Recorder` (what it filmed, in how long)."""
     import numpy as np
 
     from ..body.render import Recorder
@@ -305,19 +308,21 @@ def replay_run(run_dir: Path, out: Path, camera: str = "cat/track", fps: float =
     loop.reset(
         seed=m.get("seed", 0), noise=m.get("noise_rad", 0.0), neural_noise_mV=m.get("neural_noise_mV", 0.0)
     )
-    rec = Recorder(loop.plant.model, camera=camera, stream_to=out, fps=fps)
+    every = max(1, int(round(1000.0 / (fps * loop.dt_ms))))  # a frame at the video's rate only
+    rec = Recorder(loop.plant.model, camera=camera, stream_to=out, fps=1000.0 / (every * loop.dt_ms))
+    same = False
     try:
-        loop.run(float(m["duration_s"]), record_every=33, frame=rec.frame, frame_every=33)
+        loop.run(float(m["duration_s"]), record_every=every, frame=rec.frame, frame_every=every)
+        now = loop.plant.read_sensors(np.empty(loop.plant.n_sensors))
+        x_end = float(now[list(loop.plant.sensor_names).index("torso.x")])
+        same = abs(loop.plant.time - float(r.t[-1])) <= 1e-9 and bool(
+            np.isclose(x_end, float(r.sensor("torso.x")[-1]), atol=1e-4)
+        )
     finally:
-        rec.close()
-    now = loop.plant.read_sensors(np.empty(loop.plant.n_sensors))
-    x_end = float(now[list(loop.plant.sensor_names).index("torso.x")])
-    if abs(loop.plant.time - float(r.t[-1])) > 1e-9 or not np.isclose(
-        x_end, float(r.sensor("torso.x")[-1]), atol=1e-4
-    ):
-        out.unlink(missing_ok=True)
+        rec.close(keep=same)  # a video of another trajectory is not put in place
+    if not same:
         raise SpecError(
             f"{run_dir}: re-running it does not give its recorded trajectory (the spec or the code "
             "changed since); nothing written"
         )
-    return out
+    return rec

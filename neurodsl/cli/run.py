@@ -137,50 +137,53 @@ def run(
     """Run network <-> muscles <-> physics in lock-step on a task; write traces and run.json."""
     from ..core.outputs import claim
 
-    spec = find_input(spec, "network")
-    task = task.replace("-", "_")
-    duration = seconds(duration)
+    spec, task, duration = find_input(spec, "network"), task.replace("-", "_"), seconds(duration)
     video_duration = seconds(video_duration, "--video-duration")
     record_every, seed = count(record_every, "--record-every"), seed_arg(seed)
     noise, neural_noise = (
         nonnegative(noise, "--noise", "rad", maximum=math.pi),
         nonnegative(neural_noise, "--neural-noise", "mV", maximum=MAX_NEURAL_NOISE_MV),
     )
-    if video is not None and video.suffix.lower() not in (".mp4", ".gif"):
-        raise SpecError(f"--video {video}: use a .mp4 or .gif file name")
-    fresh_output(out, force)
-    if video is not None and video.parent.resolve() != Path(out).resolve():
-        fresh_output(video, force, "--video")
+    _check_outputs(out, video, force)
     with claim(out, "neurodsl run"):
         loop, schedules = _closed_loop(
             spec, task, method, substeps, neural_dt, set_, variables_file, ramp, opt
         )
         loop.reset(seed=seed, noise=noise, neural_noise_mV=neural_noise)
-        with _video(loop, video, camera, video_duration) as frame:
+        with _video(loop, video, camera, video_duration) as rec:
             res = loop.run(
                 duration,
                 record_every=record_every,
                 progress=progress and sys.stderr.isatty(),
-                frame=frame,
-                frame_every=33,
+                frame=None if rec is None else rec.frame,
+                frame_every=FRAME_EVERY,
                 schedules=schedules,
                 dtype="float64" if float64 else "float32",
             )
         res.meta.update({"seed": seed, "noise_rad": noise, "neural_noise_mV": neural_noise})
-        if video is not None:
-            res.meta["video"] = str(video)
+        if rec is not None:  # the real-time factor of the simulation; the filming apart
+            rec.account(res.meta).update(video=str(video))
         res.save(out)
-    _ran(res, task, out, video)
+    _ran(res, task, out, video, rec)
 
 
-def _ran(res, task: str, out: Path, video: Path | None) -> None:
-    """The line ``neurodsl run`` ends with."""
+def _check_outputs(out: Path, video: Path | None, force: bool) -> None:
+    """``run``'s outputs: the run directory, and the video if it is not inside it."""
+    if video is not None and video.suffix.lower() not in (".mp4", ".gif"):
+        raise SpecError(f"--video {video}: use a .mp4 or .gif file name")
+    fresh_output(out, force)
+    if video is not None and video.parent.resolve() != Path(out).resolve():
+        fresh_output(video, force, "--video", folder=False)
+
+
+def _ran(res, task: str, out: Path, video: Path | None, rec=None) -> None:
+    """The line ``neurodsl run`` ends with: the simulation's real-time factor, filming apart."""
     rtf = res.meta["real_time_factor"]
     typer.echo(
         f"ran {res.meta['duration_s']:.3g} s of {res.meta['network']} on task '{task}' in "
-        f"{res.meta['wall_time_s']:.3g} s ("
-        + (f"{rtf:.1f}x real time" if video is None else "filming included")
-        + f"); wrote {out}"
+        f"{res.meta['wall_time_s']:.3g} s ({rtf:.1f}x real time)"
+        + ("" if rec is None else f"; filmed {rec.describe()}")
+        + f"; wrote {out}"
         + (f" and the video {video}" if video is not None else "")
     )
 
@@ -211,27 +214,36 @@ def _closed_loop(spec, task, method, substeps, neural_dt, set_, variables_file, 
     return loop, make_schedules(ramps, loop.cn.variables[0]) if ramps else None
 
 
+#: physics steps between two frames of a video (30 fps at the cat's 1 ms step)
+FRAME_EVERY = 33
+
+
 @contextlib.contextmanager
 def _video(loop, video, camera: str, video_duration):
-    """The frame callback that films the run into ``video`` (None without one); closes the file."""
+    """The :class:`~neurodsl.body.render.Recorder` that films the run into ``video`` (None without
+    one; with ``video_duration``, the first SECONDS only); the video is put in place when the run
+    ends, and dropped if it fails."""
     if video is None:
         yield None
         return
     from ..body.render import Recorder
 
-    rec = Recorder(loop.plant.model, camera=camera, stream_to=video, fps=30)
-    frame = rec.frame
+    rec = Recorder(loop.plant.model, camera=camera, stream_to=video, fps=1000.0 / (FRAME_EVERY * loop.dt_ms))
     if video_duration is not None:
         t_end = loop.plant.data.time + float(video_duration) + 1e-9
+        film = rec.frame
 
-        def frame(data, _f=rec.frame):  # the first SECONDS only
+        def frame(data):  # the first SECONDS only
             if data.time <= t_end:
-                _f(data)
+                film(data)
 
+        rec.frame = frame
+    done = False
     try:
-        yield frame
+        yield rec
+        done = True
     finally:
-        rec.close()
+        rec.close(keep=done)
 
 
 def plot(

@@ -23,7 +23,7 @@ PKG = Path(__file__).resolve().parents[2] / "neurodsl"
 
 #: third-party packages (and subpackages) imported only where they are used: ``import neurodsl``
 #: does not load them (the last test holds this), and only some paths need them — the closed loop
-#: (mujoco, dm_control), figures and videos (matplotlib, PIL, imageio), the tuner's optimiser and
+#: (mujoco, dm_control), figures and videos (matplotlib, PIL, imageio, OpenGL), the tuner's optimiser and
 #: cluster (cma, dask, distributed), progress bars (rich), the connectivity layout (igraph), adaptive
 #: solvers and filters (scipy.integrate, scipy.signal), the tests' tools (playwright, jsonschema,
 #: lxml), the optional NeuroML extra (lems, pyneuroml, neuroml)
@@ -34,6 +34,7 @@ HEAVY = (
     "PIL",
     "imageio",
     "imageio_ffmpeg",
+    "OpenGL",
     "cma",
     "dask",
     "distributed",
