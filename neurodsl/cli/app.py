@@ -17,7 +17,7 @@ import typer
 from ..core.errors import NumericError, SpecError, SpecWarning
 from . import body, compare, experiment, interchange, network, run, sweep, tune
 
-__all__ = ["app", "main"]
+__all__ = ["app", "main", "command"]
 
 app = typer.Typer(
     add_completion=False,
@@ -67,10 +67,58 @@ def _warnings() -> None:
     warnings.showwarning = show
 
 
+def _label(param) -> None:
+    """Argparse-style labels in ``--help`` and the usage line: an option that takes a value shows its
+    name in capitals (``--duration DURATION``), a flag nothing, an argument its name in capitals —
+    ``SPEC``, ``[SPEC]`` when optional, ``...`` when repeated — where typer prints a type
+    (``<str>``, ``<bool>``, ``<path>``) and wraps a required argument in braces (``{spec}``)."""
+    if param.param_type_name == "argument":
+        name = param.metavar or param.name.upper()
+        param.metavar = name
+        shown = (name if param.required else f"[{name}]") + ("..." if param.nargs != 1 else "")
+        param.get_usage_pieces = lambda ctx: [shown]
+        param.display_type_rich = lambda ctx: None
+    elif param.metavar is None:
+        flag = getattr(param, "is_flag", False) or getattr(param, "count", False)
+        longest = max(param.opts, key=len).lstrip("-")
+        param.metavar = "" if flag else longest.replace("-", "_").upper()
+
+
+def command():
+    """The click command of :data:`app`, with :func:`_label`'s labels on every parameter."""
+    global _COMMAND
+    if _COMMAND is None:
+        cmd = typer.main.get_command(app)
+        todo = [cmd]
+        while todo:
+            c = todo.pop()
+            for param in c.params:
+                _label(param)
+            c.get_help_option = _labelled(c.get_help_option)
+            todo += list(getattr(c, "commands", {}).values())
+        _COMMAND = cmd
+    return _COMMAND
+
+
+_COMMAND = None
+
+
+def _labelled(get_help_option):
+    """A command's ``get_help_option`` whose ``--help`` is labelled like every other flag."""
+
+    def get(ctx):
+        opt = get_help_option(ctx)
+        if opt is not None:
+            _label(opt)
+        return opt
+
+    return get
+
+
 def main(argv: list[str] | None = None) -> None:
     _warnings()
     try:
-        rv = app(args=argv, standalone_mode=False)
+        rv = command()(args=argv, standalone_mode=False)
         if isinstance(rv, int) and not isinstance(rv, bool) and rv != 0:
             sys.exit(rv)  # typer.Exit(code) comes back as a return value in non-standalone mode
     except SpecError as e:

@@ -19,7 +19,7 @@ def print_loop_summary(s: dict) -> None:
     fall = s["fall"]["time_s"]
     typer.echo(
         f"  fall: {'none' if fall is None else f'at {fall:.2f} s, ' + str(s['fall']['cause'])}; "
-        f"roll {s['roll_range_deg']} deg, pitch {s['pitch_range_deg']} deg"
+        f"roll {_span(s['roll_range_deg'])} deg, pitch {_span(s['pitch_range_deg'])} deg"
     )
     typer.echo(
         "  Hildebrand lags (re LH): "
@@ -36,6 +36,14 @@ def print_loop_summary(s: dict) -> None:
         )
     if "kinematics" in s:
         _print_kinematics(s, f)
+
+
+def _span(lo_hi) -> str:
+    """A range of angles in degrees, to a tenth: ``-3.2 to 4.1`` (``—`` when there is none)."""
+    if not lo_hi:
+        return "—"
+    lo, hi = lo_hi
+    return f"{lo:.1f} to {hi:.1f}"
 
 
 def _print_kinematics(s: dict, f) -> None:

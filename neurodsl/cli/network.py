@@ -129,32 +129,23 @@ def info(spec: Path, as_json: bool = typer.Option(False, "--json", help="machine
     if as_json:
         echo_json(data)
         return
+    from rich import box
     from rich.console import Console
     from rich.table import Table
 
-    t = Table(title=f"{net.name} ({spec})")
+    # two-line headers and no vertical rules: the table fits 80 columns (wider terminals: their width)
+    t = Table(title=f"{net.name} ({spec})", box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
     pf = _has_pf_part(net)  # the paper's PF-part count means something only where there is a PF part
-    for col in (
-        "circuit",
-        "neurons",
-        "interneurons",
-        "synapses",
-        "drive in",
-        "feedback in",
-        "free params",
-    ) + (("PF-part params",) if pf else ()):
-        t.add_column(col)
-    for k, v in c.items():
-        t.add_row(
-            k,
-            str(v["neurons"]),
-            str(v["interneurons"]),
-            str(v["synapses"]),
-            str(v["drive_inputs"]),
-            str(v["feedback_inputs"]),
-            str(v.get("free_parameters", 0)),
-            *((str(v.get("pf_parameters", 0)),) if pf else ()),
-        )
+    heads = ["circuit", "neurons", "inter-\nneurons", "synapses", "drive\nin", "feedback\nin", "free\nparams"]
+    keys = ["neurons", "interneurons", "synapses", "drive_inputs", "feedback_inputs", "free_parameters"]
+    if pf:
+        heads, keys = heads + ["PF-part\nparams"], keys + ["pf_parameters"]
+    rows = [[k, *(str(v.get(key, 0)) for key in keys)] for k, v in c.items()]
+    for j, head in enumerate(heads):  # a column as wide as its longest word: words are never cut
+        widest = max(len(w) for text in [head, *(r[j] for r in rows)] for w in text.split())
+        t.add_column(head, min_width=widest, overflow="fold", justify="right" if j else "left")
+    for r in rows:
+        t.add_row(*r)
     con = Console()
     con.print(t)
     con.print(

@@ -80,7 +80,7 @@ class ClosedLoop:
     ):
         given = variable_values(variables)
         self.overrides = dict(given or {})  # the values given, before the spec's expressions
-        self.cn = compiled_network(network, None if given is None else self.overrides)
+        self.cn = compiled_network(network, None if given is None else self.overrides, method)
         net = self.cn.net
         method = method or net.simulation.method
         if self.cn.batch != 1:

@@ -22,14 +22,17 @@ def variable_values(values):
     return values
 
 
-def compiled_network(network: Any, variables: Mapping[str, float] | None) -> CompiledNetwork:
+def compiled_network(
+    network: Any, variables: Mapping[str, float] | None, method: str | None = None
+) -> CompiledNetwork:
     """The network compiled with ``variables`` (a path, a ResolvedNetwork or a CompiledNetwork); a
-    compiled network is set to ``variables`` (an empty mapping: the spec's values) unless it is None."""
+    compiled network is set to ``variables`` (an empty mapping: the spec's values) unless it is None.
+    ``method``: the integrator the run uses in place of the file's (:func:`load_network`)."""
     if isinstance(network, CompiledNetwork):
         if variables is not None:
             network.set_variables(variables)
         return network
-    net = network if isinstance(network, ResolvedNetwork) else load_network(network)
+    net = network if isinstance(network, ResolvedNetwork) else load_network(network, method=method)
     return compile_network(net, variables)
 
 

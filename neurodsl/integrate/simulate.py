@@ -76,7 +76,7 @@ def simulate(
         if variables is not None:
             cn.set_variables(variables)
     else:
-        net = spec if isinstance(spec, ResolvedNetwork) else load_network(spec)
+        net = spec if isinstance(spec, ResolvedNetwork) else load_network(spec, method=method)
         cn = compile_network(net, variables)
     net = cn.net
     sim = net.simulation

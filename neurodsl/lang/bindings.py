@@ -79,22 +79,20 @@ class BindingSections:
                     self.body_params.append(BodyBinding(target, pn, v.expr, bw))
 
     def check_simulation(self) -> None:
-        """The simulation defaults of this file: a known method that can take the network's noise,
-        positive times, substeps >= 1, a run of a sensible length."""
+        """The simulation defaults of this file: a known method that can take the network's noise
+        (unless a run names its own: ``method_override``, checked by the run), positive times,
+        substeps >= 1, a run of a sensible length."""
         sim = self.main_spec.simulation
+        noise = [] if self.method_override else list(self.noise.values())
         if sim is None:
-            problem = check_noise_method(self.simulation.method, list(self.noise.values()))
+            problem = check_noise_method(self.simulation.method, noise)
             if problem is not None:  # the default method: where the noise is written
-                n = next(
-                    (n for n in self.noise.values() if n.kind == "white"), next(iter(self.noise.values()))
-                )
+                n = next((n for n in noise if n.kind == "white"), noise[0])
                 self.scope.report(n.where, f"with the default method {self.simulation.method}: {problem}")
             return
         self.simulation = sim
         sw = Where(self.main_doc.file, ("simulation",))
-        problem = integrators.check_method(sim.method) or check_noise_method(
-            sim.method, list(self.noise.values())
-        )
+        problem = integrators.check_method(sim.method) or check_noise_method(sim.method, noise)
         if problem is not None:
             self.scope.report(sw.child("method"), problem)
         ms = {}

@@ -74,9 +74,14 @@ __all__ = [
 _NAMED_SECTIONS = ("models", "variables", "circuits", "instances", "populations", "drives", "feedback")
 
 
-def load_network(path: str | Path, extra_models: Optional[dict] = None) -> ResolvedNetwork:
-    """Load, merge, resolve and check a network file; raise :class:`SpecError` with every problem."""
+def load_network(
+    path: str | Path, extra_models: Optional[dict] = None, method: Optional[str] = None
+) -> ResolvedNetwork:
+    """Load, merge, resolve and check a network file; raise :class:`SpecError` with every problem.
+    ``method``: the integrator a run will use in place of the file's (its noise is checked against
+    that one: white noise in a file whose own method is ``rk4`` runs with ``method="euler"``)."""
     r = Resolver(path, extra_models)
+    r.method_override = method
     r.merge()
     r.build_models()
     r.parse_variables()
@@ -102,6 +107,7 @@ class Resolver(ItemSections, BindingSections):
     def __init__(self, path: str | Path, extra_models: Optional[dict] = None) -> None:
         self.path = Path(path)
         self.extra_models = extra_models
+        self.method_override: Optional[str] = None  # the integrator a run uses in place of the file's
         self.loader = Loader()
         self.c, self.sources = self.loader.c, self.loader.sources
         self.scope = Scope(self.sources, self.c)

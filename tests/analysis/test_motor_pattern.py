@@ -84,7 +84,10 @@ def test_a_target_file_gives_the_pattern_over_flat_muscle_names():
         ),
         (("source: made_up", "source: nowhere"), "no source 'nowhere'"),
         (("      IP:", "      XX:"), "the body has no muscle 'LH.XX'"),
-        (("neurodsl_target: 1", "neurodsl_target: 7"), "reads target files of version 1"),
+        (
+            ("neurodsl_target: 1", "neurodsl_target: 7"),
+            "unknown target file version 7 (this neurodsl reads version 1)",
+        ),
     ],
 )
 def test_bad_target_files_are_located(tmp_path, edit, message):

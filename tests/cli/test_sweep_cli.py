@@ -184,9 +184,9 @@ def test_info_has_a_pf_column_only_for_a_network_with_a_pf_part():
             env={**os.environ, "COLUMNS": "200"},
         ).stdout
 
-    assert "PF-part params" not in info(DANNER) and "free params" in info(DANNER)
-    assert "PF-part params" in info(ROOT / "networks" / "markin2010_single_joint.yaml")  # PF-F, PF-E
-    assert "PF-part params" in info(ROOT / "networks" / "habu2019_cat.yaml")
+    assert "PF-part" not in info(DANNER) and "free" in info(DANNER)  # the headers, on two lines
+    assert "PF-part" in info(ROOT / "networks" / "markin2010_single_joint.yaml")  # PF-F, PF-E
+    assert "PF-part" in info(ROOT / "networks" / "habu2019_cat.yaml")
 
 
 def test_gait_transitions_and_stretches_of_a_sweep():
