@@ -14,6 +14,7 @@ import io
 import json
 import os
 from collections import Counter
+from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
@@ -23,7 +24,16 @@ from ..core.paths import record_path
 from ..integrate.results import package_versions
 from .figures import experiment_figures
 
-__all__ = ["write_results", "summary_table", "paper_verdict", "report_markdown", "docs_page", "load_results"]
+__all__ = [
+    "write_results",
+    "summary_table",
+    "paper_verdict",
+    "largest_passing",
+    "verdict_of",
+    "report_markdown",
+    "docs_page",
+    "load_results",
+]
 
 
 def _rows(res) -> list[dict]:
@@ -76,6 +86,25 @@ def summary_table(runs: list[dict]) -> list[dict]:
     return table
 
 
+def largest_passing(rows: list[dict], key: str, rate: float):
+    """The largest value of condition ``key`` below which every condition passes: going up the
+    values, the last one before the first whose rows do not all reach ``rate`` (None when the
+    smallest fails).  A failure at 1.0 kg ends the count there, even if 1.5 kg passes again."""
+    best = None
+    for v in sorted({t["condition"][key] for t in rows}):
+        if not all(t["rate"] >= rate for t in rows if t["condition"][key] == v):
+            break
+        best = v
+    return best
+
+
+def verdict_of(doc: dict) -> dict | None:
+    """The paper's result against a record's table, by the rule of this code (:func:`paper_verdict`;
+    a record keeps the verdict it was written with, the docs are made with this one)."""
+    paper = (doc.get("experiment") or {}).get("paper")
+    return paper_verdict(paper, doc["table"]) if paper else doc.get("paper_verdict")
+
+
 def paper_verdict(spec: dict, table: list[dict]) -> dict | None:
     """The paper's result against ours (``spec``: the experiment's ``paper`` mapping)."""
     if not spec:
@@ -96,8 +125,7 @@ def paper_verdict(spec: dict, table: list[dict]) -> dict | None:
         out.update(ours=f"{n_ok}/{n}", reproduced=n > 0 and n_ok / n >= rate)
     elif measure == "largest":
         key = spec["condition"]
-        good = [t["condition"][key] for t in rows if t["rate"] >= rate]
-        best = max(good) if good else None
+        best = largest_passing(rows, key, rate)
         at_paper = [t for t in rows if t["condition"][key] == spec["value"]]
         out.update(
             ours=best,
@@ -146,7 +174,7 @@ def _support_text(ex: dict) -> str:
 def report_markdown(doc: dict, level: int = 1, figure_dir: str | None = None) -> str:
     """The report of one experiment (``doc``: its results.json) as Markdown."""
     h = "#" * level
-    ex, table, pv = doc["experiment"], doc["table"], doc.get("paper_verdict")
+    ex, table, pv = doc["experiment"], doc["table"], verdict_of(doc)
     lines = [
         f"{h} {ex['name']}",
         "",
@@ -162,8 +190,14 @@ def report_markdown(doc: dict, level: int = 1, figure_dir: str | None = None) ->
     if pv:
         verdict = "**reproduced**" if pv["reproduced"] else "**not reproduced**"
         extra = ""
-        if pv["measure"] == "largest" and pv.get("at_paper_value"):
-            extra = f"; at the paper's {_fmt(pv['paper'])} {pv['unit']}: {pv['at_paper_value']}"
+        if pv["measure"] == "largest":
+            rate = Fraction((ex.get("paper") or {}).get("rate", 0.875)).limit_denominator(100)
+            extra = (
+                f" (the largest {ex.get('paper_condition') or 'condition'} up to which every condition "
+                f"succeeds in at least {rate} of its runs)"
+            )
+            if pv.get("at_paper_value"):
+                extra += f"; at the paper's {_fmt(pv['paper'])} {pv['unit']}: {pv['at_paper_value']}"
         if pv["measure"] == "speed_range":
             extra = f"; speed {'rises' if pv['rising'] else 'does not rise'} with {ex['paper_condition']}"
         lines += [
@@ -276,7 +310,7 @@ def summary_rows(docs: list[tuple[Path, dict]], link: str = "#") -> list[str]:
     """The experiments' verdicts as a Markdown table (a row per experiment, linked to its section)."""
     rows = ["| experiment | the paper | paper | here | reproduced |", "|---|---|---|---|---|"]
     for _, doc in docs:
-        pv = doc.get("paper_verdict") or {}
+        pv = verdict_of(doc) or {}
         name = doc["experiment"]["name"]
         rows.append(
             f"| [{name}]({link}{name}) | {pv.get('claim', '—')} | {_fmt(pv.get('paper'))} "

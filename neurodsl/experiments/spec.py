@@ -71,8 +71,9 @@ AIMED_TASKS = aimed_tasks()
 class PaperResult(StrictModel):
     """The paper's result this experiment reproduces, and how ours is held against it:
 
-    * ``largest``: the largest value of ``condition`` at which at least ``rate`` of the runs
-      succeed, against ``value`` (reproduced when ours is at least the paper's);
+    * ``largest``: the largest value of ``condition`` below which every condition passes (at
+      least ``rate`` of its runs succeed, at that value and at every smaller one), against
+      ``value`` (reproduced when ours is at least the paper's);
     * ``speed_range``: the mean speeds of the successful runs over the conditions, against
       ``value``..``value_max`` (reproduced when ours spans the paper's range and rises with the
       condition);
