@@ -12,6 +12,14 @@ Definitions (all documented thresholds are arguments):
   pace φ ≈ 0, lateral-sequence walk 0 < φ < 0.5, trot φ ≈ 0.5, diagonal-sequence walk 0.5 < φ < 1.
   A gait is asymmetric when the left-right lag of a girdle is far from 0.5: bound when both girdles'
   left-right lags are ≈ 0, gallop otherwise.
+* **Danner et al. (2017)'s Table 2** (:func:`table2_gait`, the paper's rule, for a CPG on its own):
+  the phases of the flexor burst *onsets* of RH (left-right hind), LF (homolateral) and RF
+  (diagonal) after LH's, in LH's cycle, and LH's extensor fraction of the cycle (the duty factor):
+  walk — left-right in [0.25, 0.75], diagonal in (0.1, 0.4] or [0.6, 0.9), duty factor above 0.5;
+  trot — left-right and homolateral in [0.25, 0.75], diagonal at most 0.1 or at least 0.9; gallop —
+  homolateral in [0.25, 0.75], left-right in (0.025, 0.25] or [0.75, 0.975); bound — homolateral
+  in [0.25, 0.75], left-right at most 0.025 or at least 0.975 (a later one wins where two hold;
+  ``unclassified`` where none does).  :func:`cpg_gait` is the project's rule (touchdown lags).
 * **Fall**: the body's one criterion (:class:`neurodsl.body.fall.FallCriterion`, also used by the
   closed loop's stop and the tuner): the torso height below ``fall_height_fraction`` of its height
   at 0.5 s, or |roll| or |pitch| above ``fall_angle_deg``, from 0.5 s on.
@@ -35,6 +43,7 @@ __all__ = [
     "classify_gait",
     "gait_summary",
     "cpg_gait",
+    "table2_gait",
     "LEGS",
     "STANCE_LOAD_FRACTION",
 ]
@@ -268,3 +277,41 @@ def cpg_gait(flexor_bursts: dict) -> dict:
     lags = {leg: (_lag(td["LH"], td[leg]) if leg != "LH" else 0.0) for leg in LEGS}
     duty = float(np.mean(duties)) if duties else None
     return {"hildebrand_lags": lags, "duty_factor": duty, "gait": classify_gait(lags, duty)}
+
+
+def _in(x: float, lo: float, hi: float) -> bool:
+    return lo <= x <= hi
+
+
+def table2_gait(flexor_bursts: dict) -> dict:
+    """The gait of a four-limb CPG by Danner et al. (2017)'s Table 2 (the module doc), from each
+    leg's flexor (RG-F) bursts (leg → bursts with ``onset``/``offset`` in ms): ``gait`` (``walk``,
+    ``trot``, ``gallop``, ``bound``, ``unclassified``; ``none`` without a rhythm in every leg or a
+    common cycle), the three phases and the duty factor."""
+    on = {leg: np.array([b.onset for b in flexor_bursts.get(leg, [])]) for leg in LEGS}
+    none = {"gait": "none", "phases": None, "duty_factor": None}
+    if any(on[leg].size < 2 for leg in LEGS):
+        return none
+    periods = [float(np.mean(np.diff(on[leg]))) for leg in LEGS]
+    if max(periods) > SAME_PERIOD * min(periods):
+        return none
+    phases = {
+        k: _lag(on["LH"], on[leg])
+        for k, leg in (("lr_hind", "RH"), ("homolateral", "LF"), ("diagonal", "RF"))
+    }
+    if any(v is None for v in phases.values()):
+        return none
+    lh = flexor_bursts["LH"]
+    duty = 1.0 - float(np.mean([b.duration for b in lh[:-1]]) / np.mean(np.diff(on["LH"])))
+    lr, hom, diag = phases["lr_hind"], phases["homolateral"], phases["diagonal"]
+    lr_alt, hom_alt = _in(lr, 0.25, 0.75), _in(hom, 0.25, 0.75)
+    gait = "unclassified"
+    if duty > 0.5 and lr_alt and (0.1 < diag <= 0.4 or 0.6 <= diag < 0.9):
+        gait = "walk"
+    if lr_alt and hom_alt and (diag <= 0.1 or diag >= 0.9):
+        gait = "trot"
+    if hom_alt and (0.025 < lr <= 0.25 or 0.75 <= lr < 0.975):
+        gait = "gallop"
+    if hom_alt and (lr <= 0.025 or lr >= 0.975):
+        gait = "bound"
+    return {"gait": gait, "phases": phases, "duty_factor": duty}

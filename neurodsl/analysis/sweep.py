@@ -1,11 +1,13 @@
 """Rhythm against a swept variable: one row per value — the reference rhythm's period and
 frequency, the phase lags of the named rhythm populations to the reference, and for a four-limb
-network (``LF.RG-F`` … ``RH.RG-F``) the gait (:func:`neurodsl.analysis.gait.cpg_gait`); the burst
-durations of the rhythm, pattern-formation and motor populations."""
+network (``LF.RG-F`` … ``RH.RG-F``) the gait by the project's rule (``gait``:
+:func:`neurodsl.analysis.gait.cpg_gait`) and by Danner et al. (2017)'s Table 2 (``gait_table2``:
+:func:`~neurodsl.analysis.gait.table2_gait`); the burst durations of the rhythm, pattern-formation
+and motor populations."""
 
 from __future__ import annotations
 
-from .gait import cpg_gait
+from .gait import cpg_gait, table2_gait
 from .naming import LEGS, rg_f
 from .rhythm import MIN_AMPLITUDE, Threshold, phase_lag, rhythm_analysis
 
@@ -57,8 +59,10 @@ def sweep_row(
         row["lags"] = {p: (phase_lag(bs[ref], bs[p], period) if period else None) for p in rhythm[1:]}
     legs = four_limb_rhythm(names)
     if legs:
-        g = cpg_gait({leg: bs[rg_f(leg)] for leg in LEGS})
+        flexors = {leg: bs[rg_f(leg)] for leg in LEGS}
+        g = cpg_gait(flexors)
         row.update(gait=g["gait"], duty_factor=g["duty_factor"], hildebrand_lags=g["hildebrand_lags"])
+        row["gait_table2"] = table2_gait(flexors)["gait"]
     for n in names:
         pop = s["populations"][n]
         if pop["cycles"] and n.split(".")[-1].startswith(("RG", "Mn", "PF")):
@@ -101,18 +105,18 @@ def gait_stretches(rows: list[dict], variable: str) -> list[dict]:
     return out
 
 
-def gait_transitions(rows: list[dict], variable: str) -> list[dict]:
+def gait_transitions(rows: list[dict], variable: str, key: str = "gait") -> list[dict]:
     """Where the gait changes between two successive values of one direction: the gaits and the
     two values it changes between (a hysteresis shows as a transition up and its reverse down at
-    different values)."""
+    different values).  ``key``: ``gait`` (the project's rule) or ``gait_table2`` (the paper's)."""
     out = []
     for a, b in zip(rows, rows[1:]):
-        if a["direction"] == b["direction"] and "gait" in a and a["gait"] != b["gait"]:
+        if a["direction"] == b["direction"] and key in a and a[key] != b[key]:
             out.append(
                 {
                     "direction": a["direction"],
-                    "from": a["gait"],
-                    "to": b["gait"],
+                    "from": a[key],
+                    "to": b[key],
                     "between": [a[variable], b[variable]],
                 }
             )

@@ -238,12 +238,13 @@ def _report(rows, variable, as_json) -> None:
         typer.echo(format_row(r, variable))
     from ..analysis.sweep import gait_transitions
 
-    for tr in gait_transitions(rows, variable):
-        a, b = tr["between"]
-        typer.echo(
-            f"{tr['direction'] or 'gait'}: {tr['from']} -> {tr['to']} "
-            f"between {variable} = {a:.4g} and {b:.4g}"
-        )
+    for key, rule in (("gait", ""), ("gait_table2", " (Danner et al. 2017, Table 2)")):
+        for tr in gait_transitions(rows, variable, key):
+            a, b = tr["between"]
+            typer.echo(
+                f"{tr['direction'] or 'gait'}{rule}: {tr['from']} -> {tr['to']} "
+                f"between {variable} = {a:.4g} and {b:.4g}"
+            )
 
 
 def _run(cn, spec, variable, vals, run_kw, row_kw, out, traces, show, about) -> list[dict]:
@@ -286,6 +287,7 @@ def _run(cn, spec, variable, vals, run_kw, row_kw, out, traces, show, about) -> 
                 "carry_state": run_kw["carry"],
                 **about,
                 "transitions": gait_transitions(rows, variable),
+                "transitions_table2": gait_transitions(rows, variable, "gait_table2"),
                 "rows": rows,
                 "run": {**metas[0], "variables": [m["variables"] for m in metas]},
             }
