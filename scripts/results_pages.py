@@ -27,6 +27,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from neurodsl.cli.app import plain_warnings  # noqa: E402
 from neurodsl.compare.study import update_page  # noqa: E402
 from neurodsl.experiments.docs import experiments_page, terrain_block, update_block  # noqa: E402
 from neurodsl.interchange.neuroml.compare import PAGE_MARKS, page_table  # noqa: E402
@@ -52,8 +53,11 @@ def pages(root: Path = ROOT) -> dict[Path, str]:
     walking = root / "docs/results/walking.md"
     out[walking] = update_block(walking.read_text(encoding="utf-8"), terrain_block(results))
     comparison = root / "docs/results/comparison.md"
-    study = json.loads((root / "records/studies/topologies/study.json").read_text(encoding="utf-8"))
-    out[comparison] = update_page(comparison.read_text(encoding="utf-8"), study)
+    record = root / "records/studies/topologies/study.json"
+    study = json.loads(record.read_text(encoding="utf-8"))
+    out[comparison] = update_page(
+        comparison.read_text(encoding="utf-8"), study, str(record.relative_to(root))
+    )
     neuroml = root / "docs/reference/neuroml.md"
     out[neuroml] = _between(neuroml.read_text(encoding="utf-8"), PAGE_MARKS, page_table(root))
     danner = _script("danner_figures")
@@ -72,6 +76,7 @@ def missing_robust_rows(root: Path = ROOT) -> list[str]:
 
 
 def main(argv: list[str]) -> int:
+    plain_warnings()  # a record of other physics: 'warning: ...'
     check = "--check" in argv
     stale = []
     for path, text in pages().items():

@@ -17,7 +17,7 @@ import typer
 from ..core.errors import NumericError, SpecError, SpecWarning
 from . import body, compare, experiment, interchange, network, run, sweep, tune
 
-__all__ = ["app", "main", "command"]
+__all__ = ["app", "main", "command", "plain_warnings"]
 
 app = typer.Typer(
     add_completion=False,
@@ -49,7 +49,7 @@ for _module in COMMAND_MODULES:
     _module.register(app)
 
 
-def _warnings() -> None:
+def plain_warnings() -> None:
     """Warnings of neurodsl (:class:`SpecWarning`: a checkpoint without a content hash, a record of
     other physics) print as ``warning: ...`` lines; glfw's are silenced."""
     import warnings
@@ -116,7 +116,7 @@ def _labelled(get_help_option):
 
 
 def main(argv: list[str] | None = None) -> None:
-    _warnings()
+    plain_warnings()
     try:
         rv = command()(args=argv, standalone_mode=False)
         if isinstance(rv, int) and not isinstance(rv, bool) and rv != 0:

@@ -186,7 +186,7 @@ def _study_page(d: Path, page: Path | None) -> None:
     record = read_json_record(f, "a study record")
     text = read_text_regular(page, MAX_PAGE_BYTES, "a docs page")
     try:
-        text = update_page(text, record)
+        text = update_page(text, record, str(f))
     except (ValueError, KeyError, TypeError) as e:
         raise SpecError(f"{page}: {e}") from None
     write_atomic(page, text)

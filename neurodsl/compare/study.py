@@ -28,12 +28,13 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from ..core.files import read_json_record
 from ..core.outputs import claim, ensure_dir, write_atomic
 from ..core.paths import record_path
 from ..experiments import load_experiment, run_experiment
 from ..experiments.report import load_results
 from ..graph.counts import structure
-from ..integrate.results import package_versions
+from ..integrate.results import package_versions, warn_other_physics
 from ..lang.resolve import load_network
 from ..tune.records import load_history
 from .motor_figures import motor_figures
@@ -60,6 +61,9 @@ def run_study(
     st = study if isinstance(study, Study) else load_study(study)
     out = ensure_dir(out)
     with claim(out, "neurodsl compare --study"):
+        if (out / STUDY_FILE).is_file():  # a study there, continued or run again
+            doc = read_json_record(out / STUDY_FILE, "a study record")
+            warn_other_physics(doc.get("versions") if isinstance(doc, dict) else None, out / STUDY_FILE)
         for t in st.topologies:  # the stages of every tuned topology, then its best seed's values run
             if t.stages or t.side_stages:
                 run_stages(
@@ -352,8 +356,10 @@ def page_block(doc: dict) -> str:
     return f"{BEGIN}\n{study_markdown(doc, level=3)}{END}"
 
 
-def update_page(text: str, doc: dict) -> str:
-    """``text`` with its study block replaced by the record's (the page must have the markers)."""
+def update_page(text: str, doc: dict, what: str | None = None) -> str:
+    """``text`` with its study block replaced by the record's (the page must have the markers); a
+    warning when the record (``what``) was made with other physics than the installed."""
+    warn_other_physics(doc.get("versions"), what or f"the record of study {doc.get('study')}")
     a, b = text.find(BEGIN), text.find(END)
     if a < 0 or b < a:
         raise ValueError(f"the page has no study block (a line '{BEGIN}' ... '{END}')")

@@ -21,7 +21,7 @@ import numpy as np
 
 from ..core.outputs import record_json, write_atomic
 from ..core.paths import record_path
-from ..integrate.results import package_versions
+from ..integrate.results import package_versions, warn_other_physics
 from .figures import experiment_figures
 
 __all__ = [
@@ -302,8 +302,13 @@ def _csv(runs: list[dict]) -> str:
 
 
 def load_results(path: str | Path) -> dict:
+    """An experiment's ``results.json`` (a folder or the file), with a warning when it was made
+    with other physics than the installed (the docs made from it would not be reproduced)."""
     p = Path(path)
-    return json.loads((p / "results.json" if p.is_dir() else p).read_text(encoding="utf-8"))
+    p = p / "results.json" if p.is_dir() else p
+    doc = json.loads(p.read_text(encoding="utf-8"))
+    warn_other_physics(doc.get("versions"), p)
+    return doc
 
 
 def summary_rows(docs: list[tuple[Path, dict]], link: str = "#") -> list[str]:

@@ -21,7 +21,9 @@ from typing import Any, Callable
 import numpy as np
 
 from ..core.errors import SpecError
+from ..core.files import read_json_record
 from ..core.outputs import claim, ensure_dir, write_atomic
+from ..integrate.results import warn_other_physics
 from ..tune import executors
 from . import aim
 from .job import ReferenceRun, RunResult
@@ -111,6 +113,7 @@ def run_experiment(
     ex = spec if isinstance(spec, Experiment) else load_experiment(spec)
     out = ensure_dir(out)
     with claim(out, f"experiment {ex.name}"):
+        _other_physics(out)
         if fresh and not resume:
             (out / RUNS_FILE).unlink(missing_ok=True)
         done = _done(out) if resume else {}
@@ -128,6 +131,17 @@ def run_experiment(
 
         res.files = write_results(res, figures=figures)
     return res
+
+
+def _other_physics(out: Path) -> None:
+    """A warning when ``out`` holds a record made with other physics (continued or replaced)."""
+    rec = out / "results.json"
+    if rec.is_file():
+        try:
+            doc = read_json_record(rec, "an experiment's results")
+        except SpecError:
+            return  # a record that cannot be read names no versions; it is replaced
+        warn_other_physics(doc.get("versions") if isinstance(doc, dict) else None, rec)
 
 
 def _references(ex, runs, exe, out: Path, done: dict) -> dict[str, ReferenceRun]:

@@ -16,6 +16,7 @@ import io
 import json
 import os
 import platform
+import warnings
 import zipfile
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -24,13 +25,22 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.errors import SpecError, did_you_mean
+from ..core.errors import SpecError, SpecWarning, did_you_mean
 from ..core.outputs import claim, new_run_id, write_atomic
 from ..lang.expr import to_text
 from ..lang.initial import STATE_FILE, state_file_text
 from ..lang.resolve import ResolvedNetwork
 
-__all__ = ["LoopResult", "SimulationResult", "package_versions", "resolved_spec", "save_run"]
+__all__ = [
+    "LoopResult",
+    "SimulationResult",
+    "package_versions",
+    "resolved_spec",
+    "save_run",
+    "PHYSICS",
+    "other_physics",
+    "warn_other_physics",
+]
 
 
 @dataclass
@@ -252,6 +262,39 @@ def package_versions() -> dict[str, str]:
         except metadata.PackageNotFoundError:
             pass
     return out
+
+
+#: the packages whose version moves a run's numbers (a physics engine's minor release moves contacts)
+PHYSICS = ("mujoco", "dm-control")
+_WARNED: set[str] = set()  # the records warned about by this process (each once)
+
+
+def other_physics(versions: Mapping | None, what: str) -> str | None:
+    """Why the installed physics is not the one ``versions`` (a record's) names, or None: the
+    packages of :data:`PHYSICS` whose versions differ (one the record does not name is not held
+    against it)."""
+    if not isinstance(versions, Mapping):
+        return None
+    now = package_versions()
+    differ = [p for p in PHYSICS if versions.get(p) is not None and str(versions[p]) != now.get(p)]
+    if not differ:
+        return None
+    was = ", ".join(f"{p} {versions[p]}" for p in differ)
+    have = ", ".join(f"{p} {now.get(p, 'not installed')}" for p in differ)
+    return (
+        f"{what} was made with {was}; installed: {have} — its numbers may not be reproduced "
+        "(requirements/lock.txt pins the versions the records were made with)"
+    )
+
+
+def warn_other_physics(versions: Mapping | None, what: str) -> bool:
+    """A ``warning: ...`` (:class:`~neurodsl.core.errors.SpecWarning`) when :func:`other_physics`
+    finds a difference, once per record and process; whether there is one."""
+    why = other_physics(versions, str(what))
+    if why is not None and str(what) not in _WARNED:
+        _WARNED.add(str(what))
+        warnings.warn(SpecWarning(why), stacklevel=2)
+    return why is not None
 
 
 def resolved_spec(net: ResolvedNetwork, variables: Mapping[str, float]) -> dict:

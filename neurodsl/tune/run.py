@@ -31,6 +31,7 @@ import numpy as np
 from ..core.errors import SpecError
 from ..core.outputs import claim, ensure_dir, write_atomic
 from ..core.progress import Progress
+from ..integrate.results import warn_other_physics
 from ..plots.tuning import plot_tuning
 from .apply import apply_to_spec, best_network
 from .checkpoint import CHECKPOINT, load_checkpoint
@@ -174,6 +175,7 @@ def resume_tuning(
     """Continue the run in ``out_dir`` from its last finished generation (to ``generations`` in all)."""
     out = Path(out_dir)
     ck = load_checkpoint(out)
+    warn_other_physics(ck.get("versions"), out / CHECKPOINT)  # the generations so far: other physics
     base = Path(ck["spec_base"])
     if not base.is_dir() and isinstance(ck.get("spec_base_rel"), str):  # written in another checkout
         base = (out / ck["spec_base_rel"]).resolve()
