@@ -21,6 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.units import magnitude_problem
+
 __all__ = [
     "Burst",
     "Threshold",
@@ -65,8 +67,8 @@ class Threshold:
                 f"a burst threshold is a percentage of the range ('50%', between 0 and 100) or an "
                 f"output level ('0.1'); got '{text}'"
             ) from None
-        if not np.isfinite(v):
-            raise ValueError(f"the burst threshold must be finite, got '{text}'")
+        if magnitude_problem(v) is not None:
+            raise ValueError(f"the burst threshold: {magnitude_problem(v)}, got '{text}'")
         return cls(v, relative=False)
 
     def level(self, x: np.ndarray) -> float:

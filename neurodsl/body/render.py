@@ -25,7 +25,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..core.outputs import save_figure
+from ..core.outputs import ensure_dir, save_figure
 from .glinfo import is_software, make_renderer
 from .spec import load_body
 
@@ -65,7 +65,7 @@ class Recorder:
         self.path = self._part = None
         if stream_to is not None:
             self.path = Path(stream_to)
-            self.path.parent.mkdir(parents=True, exist_ok=True)
+            ensure_dir(self.path.parent)
             self._part = self.path.with_name(f".{self.path.stem}.part{os.getpid()}{self.path.suffix}")
             self._writer = _open_writer(self._part, fps)
 
@@ -86,7 +86,7 @@ class Recorder:
         import imageio.v2 as imageio
 
         p = Path(path)
-        p.parent.mkdir(parents=True, exist_ok=True)
+        ensure_dir(p.parent)
         if p.suffix.lower() in (".png", ".jpg", ".jpeg"):
             imageio.imwrite(p, self.frames[-1])
             return p
@@ -299,7 +299,7 @@ def leg_diagram(out: str | Path, spec=None) -> Path:
         ax.grid(alpha=0.3)
     fig.tight_layout()
     p = Path(out)
-    p.parent.mkdir(parents=True, exist_ok=True)
+    ensure_dir(p.parent)
     save_figure(fig, p, dpi=110)
     plt.close(fig)
     return p

@@ -166,10 +166,10 @@ def seconds(
 
 
 def milliseconds(text, option: str) -> float | None:
-    """A positive time in ms: ``0.5``, ``"0.5 ms"``, ``"1e-4 s"``."""
+    """A positive time in ms, at most a day: ``0.5``, ``"0.5 ms"``, ``"1e-4 s"``."""
     v = quantity(text, option, "ms")
-    if v is not None and v <= 0:
-        raise SpecError(f"{option}: must be > 0 ms, got '{text}'")
+    if v is not None and not 0 < v <= MAX_DURATION_S * 1000.0:
+        raise SpecError(f"{option}: must be > 0 ms and at most a day, got '{text}'")
     return v
 
 

@@ -189,6 +189,10 @@ def body_cmd(
     from ..body.spec import load_body
 
     fresh_output(mjcf_out, force, "--mjcf", folder=False)
+    if (param or task) and mjcf_out is None:
+        raise SpecError("--task and --param choose the scene --mjcf exports: give --mjcf FILE with them")
+    if param and not task:
+        raise SpecError("--param sets an option of a task: give --task with it")
     spec = load_body(find_input(bodyspec, "body"))
     if mjcf_out is not None:
         from dm_control import mjcf

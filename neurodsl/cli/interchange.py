@@ -39,13 +39,12 @@ def export(
     if to not in FORMATS:
         raise SpecError(f"--to: unknown format '{to}' (known: {', '.join(FORMATS)})")
     fresh_output(out, force, "-o")
-    duration_s = seconds(duration, "--duration")
+    duration_s, dt_ms = seconds(duration, "--duration"), milliseconds(dt, "--dt")
+    if duration_s is not None and dt_ms is not None and dt_ms > duration_s * 1000.0:
+        raise SpecError(f"--dt: {dt_ms:g} ms is longer than the run ({duration_s:g} s)")
     net = load_network(find_input(spec, "network"))
     exp = export_network(
-        net,
-        parse_sets(set_) if set_ else None,
-        None if duration_s is None else duration_s * 1000.0,
-        milliseconds(dt, "--dt"),
+        net, parse_sets(set_) if set_ else None, None if duration_s is None else duration_s * 1000.0, dt_ms
     )
     for p in exp.write(out):
         typer.echo(f"wrote {p}")

@@ -16,6 +16,7 @@ from ..body.task_options import TASK_OPTIONS
 from ..core import integrators
 from ..core.errors import SpecError
 from ..core.paths import find_input
+from ..core.units import MAX_MAGNITUDE
 from .args import (
     FORCE_HELP,
     MAX_NEURAL_NOISE_MV,
@@ -273,7 +274,10 @@ def plot(
 def summary(
     run_dir: Path,
     as_json: bool = typer.Option(False, "--json"),
-    transient: str = typer.Option("2", help="time discarded at the start: seconds, or with a unit"),
+    transient: str = typer.Option(
+        None,
+        help="time discarded at the start: seconds, or with a unit (default: 2 s, at most a third of a run)",
+    ),
     reference: str = typer.Option(None, help="population whose bursts define the cycle"),
     threshold: str = typer.Option(
         "50%",
@@ -299,11 +303,16 @@ def summary(
         thr = Threshold.parse(threshold)
     except ValueError as e:
         raise SpecError(f"--threshold: {e}") from None
-    min_amplitude = nonnegative(min_amplitude, "--min-amplitude")
+    min_amplitude = nonnegative(min_amplitude, "--min-amplitude", maximum=MAX_MAGNITUDE)
     if _is_loop_dir(run_dir):
         return _loop_summary(run_dir, transient, against, as_json)
+    if against is not None:
+        raise SpecError(
+            f"--against: {run_dir} is a standalone run (neurodsl simulate); the strides of a closed-loop "
+            "run (neurodsl run) are held against a kinematics target"
+        )
     res = SimulationResult.load(run_dir)
-    _check_transient(transient, float(res.t[-1] - res.t[0]) / 1000.0 if len(res.t) else 0.0)
+    transient = _check_transient(transient, float(res.t[-1] - res.t[0]) / 1000.0 if len(res.t) else 0.0)
     outs = res.outputs if res.outputs.ndim == 2 else res.outputs[0]
     if reference and reference not in res.names:
         from ..core.errors import did_you_mean
@@ -346,7 +355,7 @@ def _loop_summary(run_dir: Path, transient: float, against: Path | None, as_json
     from ..tune.targets import load_kinematics
 
     r = LoopResult.load(run_dir)
-    _check_transient(transient, float(r.t[-1] - r.t[0]) if len(r.t) else 0.0)
+    transient = _check_transient(transient, float(r.t[-1] - r.t[0]) if len(r.t) else 0.0)
     s = loop_summary(r.t, r.outputs, r.names, r.sensor_names, r.sensors, r.meta, transient=transient)
     if against is not None:
         if "kinematics" not in s:
@@ -362,12 +371,17 @@ def _loop_summary(run_dir: Path, transient: float, against: Path | None, as_json
         print_loop_summary(s)
 
 
-def _check_transient(transient: float, length_s: float) -> None:
+def _check_transient(transient: float | None, length_s: float) -> float:
+    """The transient: the one given, which must be shorter than the run, or 2 s (at most a third of
+    a shorter run)."""
+    if transient is None:
+        return min(2.0, length_s / 3.0)
     if transient >= length_s:
         raise SpecError(
             f"--transient: {transient:g} s is not shorter than the run ({length_s:g} s): nothing "
             "would be left to analyse"
         )
+    return transient
 
 
 def _is_loop_dir(d: Path) -> bool:

@@ -21,6 +21,7 @@ from ..analysis.rhythm import MIN_AMPLITUDE
 from ..core import integrators
 from ..core.errors import SpecError, did_you_mean
 from ..core.paths import find_input
+from ..core.units import MAX_MAGNITUDE
 from .args import (
     FORCE_HELP,
     MAX_NEURAL_NOISE_MV,
@@ -82,7 +83,9 @@ def _options(
     vals = parse_values(values)
     duration = seconds(duration)
     transient = seconds(transient, "--transient", allow_zero=True)
-    if transient >= duration:
+    if transient is None:  # not given: 2 s, at most a third of a value's run
+        transient = min(2.0, duration / 3.0)
+    elif transient >= duration:
         raise SpecError(
             f"--transient: {transient:g} s is not shorter than --duration {duration:g} s: nothing "
             "would be left to analyse"
@@ -101,7 +104,7 @@ def _options(
         thr = Threshold.parse(threshold)
     except ValueError as e:
         raise SpecError(f"--threshold: {e}") from None
-    min_amplitude = nonnegative(min_amplitude, "--min-amplitude")
+    min_amplitude = nonnegative(min_amplitude, "--min-amplitude", maximum=MAX_MAGNITUDE)
     pops = ([reference] if reference else []) + [p for p in (rhythm or []) if p != reference]
     for p in pops:
         if p not in net.populations:
@@ -114,7 +117,10 @@ def sweep(
     variable: str = typer.Option(..., help="named variable to sweep"),
     values: str = typer.Option(..., help="comma list '1.2,1.4,1.6' or range 'start:stop:n'"),
     duration: str = typer.Option("10", help="time per value: seconds, or with a unit"),
-    transient: str = typer.Option("2", help="time discarded at the start of each value before the analysis"),
+    transient: str = typer.Option(
+        None,
+        help="time discarded at the start of each value before the analysis (default: 2 s, at most a third)",
+    ),
     carry_state: str = typer.Option(
         None,
         "--carry-state",

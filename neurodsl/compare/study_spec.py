@@ -138,7 +138,7 @@ def _topology(key: str, ts: TopologySpec, base: Path, src, c: Collector) -> Opti
         c.add(src.diag(("topologies", key, "network"), f"no such network spec: {net}"))
         return None
     try:
-        load_network(net)
+        resolved = load_network(net)
     except SpecError as e:
         c.add(
             src.diag(
@@ -158,9 +158,11 @@ def _topology(key: str, ts: TopologySpec, base: Path, src, c: Collector) -> Opti
             c.add(src.diag(where, f"{dp} is not a finished tuning run (its records: below)"))
             c.extend(e.diagnostics)
             continue
+        _unknown(values, resolved, f"{dp / 'best.yaml'}", where, src, c)
         dirs.append(dp)
     if ts.values is not None:
         values = _values_file(key, ts.values, base, src, c)
+        _unknown(values, resolved, ts.values, ("topologies", key, "values"), src, c)
     stages = [
         p
         for p in (
@@ -172,6 +174,19 @@ def _topology(key: str, ts: TopologySpec, base: Path, src, c: Collector) -> Opti
     ]
     n = len([x for x in ts.stages])
     return Topology(key, ts.label or key, net, dirs, values, fitness, stages[:n], stages[n:])
+
+
+def _unknown(values: dict, net, what: str, where: tuple, src, c: Collector) -> None:
+    """Values for variables the topology's network does not have: an error (they would run nothing)."""
+    bad = [k for k in values if k not in net.variables]
+    if bad:
+        c.add(
+            src.diag(
+                where,
+                f"{what} sets '{bad[0]}', which {net.name} does not have"
+                + did_you_mean(bad[0], list(net.variables)),
+            )
+        )
 
 
 def _values_file(key: str, x: str, base: Path, src, c: Collector) -> dict:

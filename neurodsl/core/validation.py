@@ -18,10 +18,21 @@ from pydantic import (
     StrictInt,
     ValidationError,
     WithJsonSchema,
+    field_validator,
+    model_validator,
 )
 
 from .errors import Diagnostic, SpecError, did_you_mean
-from .units import Dim, UnitError, dim_name, in_unit, parse_quantity, parse_unit
+from .units import (
+    MAX_MAGNITUDE,
+    Dim,
+    UnitError,
+    dim_name,
+    in_unit,
+    magnitude_problem,
+    parse_quantity,
+    parse_unit,
+)
 from .yamlio import Document
 
 __all__ = [
@@ -34,12 +45,57 @@ __all__ = [
 ]
 
 
+def _bad_number(v) -> float | None:
+    """The first number in ``v`` (a value, or a list, tuple or mapping of them; not a nested model,
+    which checks its own) that is not finite or is over :data:`~neurodsl.core.units.MAX_MAGNITUDE`."""
+    if isinstance(v, float):
+        return v if magnitude_problem(v) is not None else None
+    if isinstance(v, (list, tuple, set, frozenset)):
+        return next((b for x in v if (b := _bad_number(x)) is not None), None)
+    if isinstance(v, dict):
+        return next((b for x in v.values() if (b := _bad_number(x)) is not None), None)
+    return None
+
+
+def _number_problem(v) -> str | None:
+    bad = _bad_number(v)
+    if bad is None:
+        return None
+    if not math.isfinite(bad):
+        return f"not a finite number ({bad})"
+    return f"{bad:g} is larger in magnitude than the {MAX_MAGNITUDE:g} a number of a neurodsl file may be"
+
+
 class StrictModel(BaseModel):
-    """The base of every spec model: unknown keys are errors (with a did-you-mean)."""
+    """The base of every spec model: unknown keys are errors (with a did-you-mean), and every number
+    a field holds is finite and at most :data:`~neurodsl.core.units.MAX_MAGNITUDE` in size (a
+    tuning range to 1e300, a fitness weight of .inf, a condition of .nan are errors where they are
+    written; whole numbers — seeds, counts — are bounded by their own fields)."""
 
     model_config = ConfigDict(extra="forbid", populate_by_name=True)
     #: what a file of this model is called in messages (the models of whole files set it)
     file_kind: ClassVar[str] = "a neurodsl file of this kind"
+
+    @field_validator("*", mode="after")
+    @classmethod
+    def _numbers_are_finite_and_bounded(cls, v):
+        if cls.__module__.startswith("neurodsl.lang."):  # the language checks its own, naming them
+            return v  # (neurodsl.lang.checks.check_values, at the spec's variable values)
+        problem = _number_problem(v)
+        if problem is not None:
+            raise ValueError(problem)
+        return v
+
+    @model_validator(mode="after")
+    def _extra_numbers_are_finite_and_bounded(self):
+        """The same of the keys a model with ``extra="allow"`` keeps beside its fields (a
+        target's documented events, say)."""
+        if not type(self).__module__.startswith("neurodsl.lang."):
+            for k, v in (self.model_extra or {}).items():
+                problem = _number_problem(v)
+                if problem is not None:
+                    raise ValueError(f"{k}: {problem}")
+        return self
 
 
 def versioned(versions: tuple[str, ...], what: str):

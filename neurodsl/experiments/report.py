@@ -19,6 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.errors import SpecError
+from ..core.files import read_json_record
 from ..core.outputs import record_json, write_atomic
 from ..core.paths import record_path
 from ..integrate.results import package_versions, warn_other_physics
@@ -306,7 +308,11 @@ def load_results(path: str | Path) -> dict:
     with other physics than the installed (the docs made from it would not be reproduced)."""
     p = Path(path)
     p = p / "results.json" if p.is_dir() else p
-    doc = json.loads(p.read_text(encoding="utf-8"))
+    if not p.is_file():
+        raise SpecError(f"{path}: no results.json (not the folder of a finished experiment)")
+    doc = read_json_record(p, "an experiment's results")
+    if not isinstance(doc, dict) or not {"experiment", "table"} <= set(doc):
+        raise SpecError(f"{p}: not an experiment's results (no 'experiment' and 'table')")
     warn_other_physics(doc.get("versions"), p)
     return doc
 

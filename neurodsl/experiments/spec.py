@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, ClassVar, Literal, Optional, Union
 
-from pydantic import Field, StrictFloat, StrictInt
+from pydantic import Field, StrictFloat, StrictInt, model_validator
 
 from ..analysis.naming import LEGS
 from ..body.task_options import TASK_DEFAULTS, check_task_options
@@ -133,7 +133,9 @@ class ExperimentSpec(StrictModel):
     variants: dict[str, VariantSpec] = Field(default_factory=dict, description="named value sets compared")
     task: TaskRef
     duration: Seconds = Field(gt=0, le=600)
-    transient: Seconds = Field(2.0, ge=0, description="ignored by the metrics")
+    transient: Optional[Seconds] = Field(
+        None, ge=0, description="ignored by the metrics (default: 2 s, at most a third of the run)"
+    )
     conditions: dict[str, list[Scalar]] = Field(default_factory=dict)
     repeat: RepeatSpec = Field(default_factory=RepeatSpec)
     schedule: dict[str, ScheduleSpec] = Field(default_factory=dict)
@@ -147,6 +149,12 @@ class ExperimentSpec(StrictModel):
     record_every: int = Field(10, ge=1, le=1000, description="physics steps between recorded rows")
     method: Optional[str] = None
     substeps: Optional[StrictInt] = Field(None, ge=1)
+
+    @model_validator(mode="after")
+    def _default_transient(self):
+        if self.transient is None:  # 2 s, at most a third of a shorter run
+            self.transient = min(2.0, float(self.duration) / 3.0)
+        return self
 
 
 @dataclass

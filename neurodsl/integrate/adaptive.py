@@ -6,7 +6,9 @@ finite differences; the limit is checked at each evaluation, and while the outpu
 afterwards, so it holds for every method, on a stiff network too (where LSODA ran without end).
 The clock starts after a first evaluation (which may compile the shared kernels), and the state
 is handed to the kernel as a contiguous float array (what ``BDF`` and ``Radau`` pass is not).  A
-non-finite derivative stops the run at once, naming the state and the time.
+non-finite derivative goes back to the solver (its step control retries a rejected trial step
+shorter: ``DOP853`` on the Markin network tries such a stage); :data:`MAX_NONFINITE` of them in a
+row stop the run, naming the state and the time, as does a non-finite accepted state.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from ..compile.network import CompiledNetwork
 from ..core.errors import NumericError
 from .sampling import Sampling
 
-__all__ = ["SOLVE_IVP_WALL_LIMIT_S", "run_solve_ivp"]
+__all__ = ["SOLVE_IVP_WALL_LIMIT_S", "MAX_NONFINITE", "run_solve_ivp"]
 
 #: wall-time limit of an adaptive (solve_ivp) run, s: a blown-up or too stiff network is stopped
 SOLVE_IVP_WALL_LIMIT_S = 300.0
@@ -43,28 +45,42 @@ class _Clock:
             )
 
 
+#: evaluations in a row with a non-finite derivative before the run is stopped: a trial stage
+#: far from the solution (a step the controller then rejects and retries shorter) is one or a few
+MAX_NONFINITE = 100
+
+
 def _rhs(cn: CompiledNetwork, b: int, method: str):
-    """The right-hand side of member ``b`` for solve_ivp: checked finite, and against the clock
-    once it is set (``f.clock``)."""
+    """The right-hand side of member ``b`` for solve_ivp: checked against the clock once it is set
+    (``f.clock``), and finite — a non-finite derivative goes back to the solver, whose step control
+    rejects the step and tries a shorter one, unless it comes :data:`MAX_NONFINITE` times in a row
+    (a blow-up: the run stops, naming the first state and the time)."""
     work, ext, dydt = cn.make_work(), cn.zero_external(), np.empty(cn.n_state)
 
     def f(t, y):
         cn.kernels.rhs_member(
             float(t), np.ascontiguousarray(y, dtype=float), b, *cn.net_args, ext, work, dydt
         )
-        if not np.all(np.isfinite(dydt)):  # a blow-up: stop at once, naming the state and the time
+        if np.all(np.isfinite(dydt)):
+            f.bad = None
+        else:
             i = int(np.argmax(~np.isfinite(dydt)))
-            raise NumericError(
-                f"the derivative of '{cn.state_names[i]}' became non-finite at t = {t:.3f} ms "
-                f"(solve_ivp {method})",
-                time_ms=float(t),
-                variable=cn.state_names[i],
-            )
+            if f.bad is None:
+                f.bad = [0, cn.state_names[i], float(t)]
+            f.bad[0] += 1
+            if f.bad[0] >= MAX_NONFINITE:
+                n, name, t0 = f.bad
+                raise NumericError(
+                    f"the derivative of '{name}' became non-finite at t = {t0:.3f} ms, and stayed so "
+                    f"in {n} evaluations in a row (solve_ivp {method})",
+                    time_ms=t0,
+                    variable=name,
+                )
         if f.clock is not None:
             f.clock.check(t)
         return dydt.copy()
 
-    f.clock = None
+    f.clock, f.bad = None, None
     return f
 
 
@@ -93,16 +109,25 @@ def run_solve_ivp(
     for b in range(B):
         f = _rhs(cn, b, method)
         f.clock = clock
-        sol = solve_ivp(
-            f,
-            (t_eval[0], t_eval[-1]),
-            Y[b],
-            method=method,
-            t_eval=t_eval,
-            rtol=rtol,
-            atol=atol,
-            max_step=max(dt, 1.0),
-        )
+        with np.errstate(all="ignore"):  # a rejected trial step's NaN is the solver's to handle
+            sol = solve_ivp(
+                f,
+                (t_eval[0], t_eval[-1]),
+                Y[b],
+                method=method,
+                t_eval=t_eval,
+                rtol=rtol,
+                atol=atol,
+                max_step=max(dt, 1.0),
+            )
+        if not sol.success and f.bad is not None:  # it could not step past a non-finite derivative
+            _, name, t0 = f.bad
+            raise NumericError(
+                f"the derivative of '{name}' became non-finite at t = {t0:.3f} ms (solve_ivp {method}: "
+                f"{sol.message})",
+                time_ms=t0,
+                variable=name,
+            )
         if not sol.success:
             raise NumericError(
                 f"solve_ivp ({method}) failed: {sol.message}",

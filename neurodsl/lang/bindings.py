@@ -78,6 +78,20 @@ class BindingSections:
                 if v is not None:
                     self.body_params.append(BodyBinding(target, pn, v.expr, bw))
 
+    def check_monitor_intervals(self) -> None:
+        """A monitor interval shorter than the simulation's step records every step: a warning
+        saying so (an interval of 1e-300 ms is taken as 'every step', not refused)."""
+        sim = self.main_spec.simulation or self.simulation
+        dt = time_ms(sim.dt, Where(self.main_doc.file, ("simulation", "dt")), self.scope, what="dt")
+        for m in self.monitors:
+            if dt and m.every_ms < dt:
+                self.scope.report(
+                    m.where.child("every"),
+                    f"an interval of {m.every_ms:g} ms is shorter than the step ({dt:g} ms): every step "
+                    "is recorded",
+                    severity="warning",
+                )
+
     def check_simulation(self) -> None:
         """The simulation defaults of this file: a known method that can take the network's noise
         (unless a run names its own: ``method_override``, checked by the run), positive times,

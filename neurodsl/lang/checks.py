@@ -57,6 +57,23 @@ def check_values(net: ResolvedNetwork) -> ResolvedNetwork:
     for f in net.feedback.values():
         for tgt, w, tw in f.targets:
             _finite(w, env, tw, f"the weight of feedback '{f.name}' onto {tgt}", net, c)
+        for k, v in f.params.items():
+            at = f.where.child("parameters", k) if f.where else None
+            _finite(v, env, at, f"feedback '{f.name}'s parameter {k}", net, c)
+    for d in net.drives.values():
+        sig = d.signal
+        values = [("value", sig.value)] + ([("ramp", sig.ramp[2])] if sig.ramp else [])
+        values += [("steps", v) for _, v in sig.steps]
+        for part, v in values:
+            at = d.where.child("signal", part) if d.where else None
+            _finite(v, env, at, f"the signal of drive '{d.name}'", net, c)
+    for var in net.variables.values():
+        for bound in ("min", "max"):
+            b = getattr(var, bound)
+            problem = None if b is None else magnitude_problem(float(b))
+            if problem is not None:
+                msg = f"the {bound} of variable '{var.name}': {problem}"
+                c.add(var.where.child(bound).diag(net.sources, msg) if var.where else Diagnostic(msg))
     for pat, param, expr, where in net.body_params:
         _finite(expr, env, where, f"muscle value {param} of '{pat}'", net, c)
     c.raise_if_errors()

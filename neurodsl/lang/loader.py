@@ -163,6 +163,9 @@ class Loader:
         if not isinstance(doc.data, dict):
             self.c.add(doc.source.diag((), "a network file must be a mapping at the top level"))
             return []
+        if not doc.data and where is None:  # the file a command is given: nothing in it is no network
+            self.c.add(doc.source.diag((), "the file is empty: not a network"))
+            return []
         if doc.data and not set(map(str, doc.data)) & set(NETWORK_KEYS):
             self.c.add(not_declared(doc.file, NetworkSpec))  # any file: not a word of it quoted
             return []

@@ -93,6 +93,7 @@ def load_network(
     r.bind_motors()
     r.bind_body()
     r.check_simulation()
+    r.check_monitor_intervals()
     return check_values(r.result())
 
 

@@ -12,9 +12,9 @@ quantity or an expression string such as ``"2 * w_rg"``).
 from __future__ import annotations
 
 import re
-from typing import Any, ClassVar, Literal, Optional, Union
+from typing import Annotated, Any, ClassVar, Literal, Optional, Union
 
-from pydantic import Field, field_validator, model_validator
+from pydantic import AfterValidator, Field, field_validator, model_validator
 
 from ..core.anatomy import PHASES
 from ..core.errors import did_you_mean
@@ -66,6 +66,26 @@ __all__ = [
 ]
 
 # ----------------------------------------------------------------------------- networks
+
+
+#: what a population, drive, feedback pathway, circuit, instance or model may be called: letters,
+#: digits, '_' and '-', and '.' between the parts of a name an instance gives (``LF.RG-F``), with
+#: a circuit's templates (``${leg}``); a name
+#: is data, never evaluated, but one that is not a name (``__import__('os')...``, ``a b``, ``f'{1}'``)
+#: could not be referred to and is refused
+NAME_PATTERN = re.compile(r"(?:[\w\-]|\$\{\w+\})+(?:\.(?:[\w\-]|\$\{\w+\})+)*")
+
+
+def _name(v: str) -> str:
+    if not isinstance(v, str) or not NAME_PATTERN.fullmatch(v):
+        raise ValueError(
+            f"{v!r} is not a name: letters, digits, '_' and '-' (and '.' between the parts of an "
+            "instance's name)"
+        )
+    return v
+
+
+Name = Annotated[str, AfterValidator(_name)]
 
 
 class VariableSpec(StrictModel):
@@ -175,10 +195,10 @@ class CircuitPartSpec(StrictModel):
     circuit's own populations; the circuit's other items may not refer to the part's."""
 
     description: Optional[str] = None
-    populations: dict[str, PopulationSpec] = Field(default_factory=dict)
+    populations: dict[Name, PopulationSpec] = Field(default_factory=dict)
     synapses: list[SynapseSpec] = Field(default_factory=list)
-    drives: dict[str, DriveSpec] = Field(default_factory=dict)
-    feedback: dict[str, FeedbackSpec] = Field(default_factory=dict)
+    drives: dict[Name, DriveSpec] = Field(default_factory=dict)
+    feedback: dict[Name, FeedbackSpec] = Field(default_factory=dict)
     motors: dict[str, str] = Field(default_factory=dict)
 
 
@@ -190,10 +210,10 @@ class CircuitSpec(StrictModel):
         default_factory=dict,
         description="local symbols with default values; null: every instance must bind it",
     )
-    populations: dict[str, PopulationSpec] = Field(default_factory=dict)
+    populations: dict[Name, PopulationSpec] = Field(default_factory=dict)
     synapses: list[SynapseSpec] = Field(default_factory=list)
-    drives: dict[str, DriveSpec] = Field(default_factory=dict)
-    feedback: dict[str, FeedbackSpec] = Field(default_factory=dict)
+    drives: dict[Name, DriveSpec] = Field(default_factory=dict)
+    feedback: dict[Name, FeedbackSpec] = Field(default_factory=dict)
     motors: dict[str, str] = Field(
         default_factory=dict, description="population -> body muscle it excites (e.g. Mn1: '${leg}.IP')"
     )
@@ -306,14 +326,14 @@ class NetworkSpec(StrictModel):
     include: list[Union[str, IncludeSpec]] = Field(
         default_factory=list, description="files merged into this one: a path, or {file, without: [paths]}"
     )
-    models: dict[str, NeuronModelSpec] = Field(default_factory=dict)
+    models: dict[Name, NeuronModelSpec] = Field(default_factory=dict)
     variables: dict[str, Union[VariableSpec, ValueLike]] = Field(default_factory=dict)
-    circuits: dict[str, CircuitSpec] = Field(default_factory=dict)
-    instances: dict[str, InstanceSpec] = Field(default_factory=dict)
-    populations: dict[str, PopulationSpec] = Field(default_factory=dict)
+    circuits: dict[Name, CircuitSpec] = Field(default_factory=dict)
+    instances: dict[Name, InstanceSpec] = Field(default_factory=dict)
+    populations: dict[Name, PopulationSpec] = Field(default_factory=dict)
     synapses: list[SynapseSpec] = Field(default_factory=list)
-    drives: dict[str, DriveSpec] = Field(default_factory=dict)
-    feedback: dict[str, FeedbackSpec] = Field(default_factory=dict)
+    drives: dict[Name, DriveSpec] = Field(default_factory=dict)
+    feedback: dict[Name, FeedbackSpec] = Field(default_factory=dict)
     motors: dict[str, str] = Field(
         default_factory=dict,
         description="population -> body muscle it excites (motoneuron output = excitation)",

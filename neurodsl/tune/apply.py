@@ -10,17 +10,25 @@ from pathlib import Path
 from ruamel.yaml import YAML
 
 from ..core.errors import SpecError, did_you_mean
-from ..core.outputs import write_atomic
+from ..core.files import read_text_regular
+from ..core.outputs import ensure_dir, write_atomic
 from ..core.paths import resolve_record_path
-from ..core.yamlio import load_yaml
-from ..lang.loader import map_include_files
+from ..core.validation import not_declared
+from ..core.yamlio import MAX_BYTES, load_yaml, load_yaml_text
+from ..lang.loader import NETWORK_KEYS, map_include_files
+from ..lang.schema import NetworkSpec
 from ..lang.varfile import load_variables
 from .checkpoint import CHECKPOINT, load_checkpoint
+from .records import load_record
 
 __all__ = ["apply_to_spec", "best_network"]
 
 
 def _values(values) -> dict[str, float]:
+    """The values to write: a tuning folder's (its records checked as one finished run's:
+    :func:`~neurodsl.tune.records.load_record`), a variable file's, or a mapping."""
+    if isinstance(values, (str, Path)) and Path(values).is_dir():
+        return load_record(values)[0]
     if isinstance(values, (str, Path)):
         return load_variables(values)
     return {str(k): float(v) for k, v in dict(values).items()}
@@ -51,10 +59,16 @@ def apply_to_spec(spec: str | Path, values, out: str | Path) -> Path:
     ``body.spec`` paths are rewritten for the new location.  Returns ``out``."""
     src, dst = Path(spec), Path(out)
     vals = _values(values)
+    # a network file, read as every spec is (a regular file within the size limit, checked by the
+    # safe loader: a device, a FIFO, a password file are refused), then round-tripped for the copy
+    text = read_text_regular(src, MAX_BYTES, "a network spec")
+    checked = load_yaml_text(text, str(src)).data
+    if not isinstance(checked, dict) or not set(map(str, checked)) & set(NETWORK_KEYS):
+        raise SpecError(not_declared(str(src), NetworkSpec))
     y = YAML(typ="rt")
     y.preserve_quotes = True
     y.width = 4096  # keep the file's lines as they are (ruamel wraps at 80 by default)
-    doc = y.load(src.read_text(encoding="utf-8"))
+    doc = y.load(text)
     var = doc.get("variables") or {}
     missing = [k for k in vals if k not in var]
     if missing:
@@ -80,7 +94,7 @@ def apply_to_spec(spec: str | Path, values, out: str | Path) -> Path:
     body = doc.get("body")
     if body is not None and hasattr(body, "keys") and body.get("spec"):
         body["spec"] = rel(body["spec"])
-    dst.parent.mkdir(parents=True, exist_ok=True)
+    ensure_dir(dst.parent)
     buf = io.StringIO()
     y.dump(doc, buf)
     write_atomic(dst, buf.getvalue().encode())

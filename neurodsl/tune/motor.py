@@ -44,11 +44,16 @@ from ..analysis.motor_pattern import DEFAULT_THRESHOLD, MotorPattern, cycle_star
 from ..analysis.naming import LEGS, G
 from ..compile.network import compile_network
 from ..core.errors import SpecError
+from ..core.files import check_regular
+from ..core.integrators import MAX_DURATION_S
 from ..core.validation import StrictModel, pydantic_diagnostics
+from ..core.yamlio import load_declared
 from ..couple.loop import ClosedLoop
 from ..couple.replay import ReplayPlant, record_replay, replay_batch
 from ..integrate.results import LoopResult
+from ..lang.loader import NETWORK_KEYS
 from ..lang.resolve import load_network
+from ..lang.schema import NetworkSpec
 from .spec import Angle, FitnessSpec, Fraction, MilliVolt, Seconds
 from .targets import load_target
 
@@ -74,7 +79,7 @@ class ReplayRun(StrictModel):
     variables: Optional[str] = Field(None, description="a variable file for it")
     task: str = "flat"
     options: dict[str, Any] = Field(default_factory=dict, description="the task's options")
-    duration: Seconds = Field(6.0, gt=0)
+    duration: Seconds = Field(6.0, gt=0, le=MAX_DURATION_S)
     seed: int = 0
     posture_noise: Angle = Field(0.0, ge=0)
     neural_noise: MilliVolt = Field(0.0, ge=0)
@@ -289,6 +294,24 @@ def evaluate_motor(
     return outs
 
 
+def _named_path_problem(p: Path, network: bool) -> str | None:
+    """What is wrong with a path the motor task's options name: it must be a run directory or a
+    regular file (a device or a FIFO is not opened), and the replay's network a network file (one
+    that does not declare itself one is refused without a word of it quoted)."""
+    if not p.exists():
+        return f"no such file or run directory: {p}"
+    if p.is_dir() and not network:
+        return None
+    try:
+        if network:
+            load_declared(p, NETWORK_KEYS, NetworkSpec.file_kind)
+        else:
+            check_regular(p, "a file the tuning spec names")
+    except SpecError as e:
+        return f"{p}: {e.diagnostics[0].message}"
+    return None
+
+
 def check_motor_task(spec, base: Path, doc, c) -> None:
     """The motor-pattern task: its options (paths relative to the spec, which must exist), its
     fitness (the motor_pattern term only) and no 'also' tasks; a body task must not ask for the term."""
@@ -318,8 +341,9 @@ def check_motor_task(spec, base: Path, doc, c) -> None:
     )
     checks += [[("target",), o["target"]]] if o["target"] != "replay" else []
     for path, p in checks:
-        if not Path(p).exists():
-            c.add(src.diag(at + path, f"no such file or run directory: {p}"))
+        problem = _named_path_problem(Path(p), network=path == ("replay", "network"))
+        if problem is not None:
+            c.add(src.diag(at + path, problem))
     if fit is not None:
         for k in FitnessSpec.model_fields:
             if k != "motor_pattern" and getattr(fit, k) is not None:

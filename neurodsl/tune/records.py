@@ -116,5 +116,16 @@ def load_record(d: str | Path) -> tuple[dict[str, float], Optional[float], list[
             c.add(Diagnostic("no generation: not a finished tuning run", str(d / "history.csv"), 1, 1))
     except SpecError as e:
         c.extend(e.diagnostics)
+    if fitness is not None and rows:
+        last = rows[-1]["best_so_far"]
+        if last is None or not math.isclose(fitness, last, rel_tol=1e-9, abs_tol=1e-12):
+            c.add(
+                Diagnostic(
+                    f"best.yaml's fitness {fitness:g} is not the history's best so far "
+                    f"({'none' if last is None else f'{last:g}'} in generation {rows[-1]['generation']}): "
+                    "the two files are not one run's",
+                    str(d / "best.yaml"),
+                )
+            )
     c.raise_if_errors()
     return values, fitness, rows

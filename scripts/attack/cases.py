@@ -15,6 +15,8 @@ from runner import Case
 DANNER = "{tree}/networks/danner2017_quadruped.yaml"
 MARKIN = "{tree}/networks/markin2010_single_joint.yaml"
 HABU = "{tree}/networks/habu2019_cat.yaml"
+#: a network compare takes on its own (the single-joint CPG reads the limb's sensors: no body has them)
+HALF = "{tree}/examples/half_centre.yaml"
 
 
 def _fmt(x, f):
@@ -292,7 +294,7 @@ OPTIONS = {  # command argv, option, values that are fine as well (not refused)
     "summary": (["summary", "{fx}/run_done"], ["--transient", "--min-amplitude", "--threshold"]),
     "plot": (["plot", "{fx}/run_done"], ["--window"]),
     "compare": (
-        ["compare", MARKIN, "--duration", "0.5", "--out", "o"],
+        ["compare", HALF, "--duration", "0.5", "--out", "o"],
         ["--duration", "--tune-budget", "--transient", "--workers"],
     ),
     "tune": (["tune", "{fx}/tiny_tune.yaml", "--out", "o"], ["--generations", "--workers", "--seed"]),
@@ -310,15 +312,16 @@ ALLOWED = {  # (command, option): bad values that are in fact valid there
     ("tune", "--seed"): {"0"},
     ("render", "--seed"): {"0"},
     ("run", "--noise"): {"0", "1e-300"},
-    ("run", "--neural-noise"): {"0", "1e-300"},
-    ("sweep", "--neural-noise"): {"0", "1e-300"},
+    ("run", "--neural-noise"): {"0", "1e-300", "2 mV"},  # mV is its unit
+    ("sweep", "--neural-noise"): {"0", "1e-300", "2 mV"},
     ("sweep", "--transient"): {"0"},
     ("summary", "--transient"): {"0"},
     ("compare", "--transient"): {"0"},
     ("compare", "--tune-budget"): {"0"},
     ("summary", "--min-amplitude"): {"0", "1e-300"},
     ("sweep", "--min-amplitude"): {"0", "1e-300"},
-    ("summary", "--threshold"): set(),
+    ("summary", "--threshold"): {"-1", "0"},  # output levels: a level no trace crosses has no bursts
+    ("sweep", "--threshold"): {"-1", "0"},
 }
 
 
@@ -340,8 +343,8 @@ def numbers(f) -> list[Case]:
     good = [  # units the help names, and bare numbers in them
         ["simulate", MARKIN, "--duration", "0.2 s", "--out", "o"],
         ["simulate", MARKIN, "--duration", "200 ms", "--dt", "0.5", "--out", "o"],
-        ["compare", MARKIN, "--duration", "0.5 s", "--transient", "100 ms", "--out", "o"],
-        ["compare", MARKIN, "--duration", "0.5", "--transient", "0", "--out", "o"],
+        ["compare", HALF, "--duration", "0.5 s", "--transient", "100 ms", "--out", "o"],
+        ["compare", HALF, "--duration", "0.5", "--transient", "0", "--out", "o"],
         [
             "sweep",
             MARKIN,
@@ -589,7 +592,7 @@ WRITERS = {  # a writing command, its output option's value {out}
     "run": ["run", HABU, "--duration", "0.05", "--out", "{out}", "--no-progress"],
     "tune": ["tune", "{fx}/tiny_tune.yaml", "--out", "{out}", "--no-progress"],
     "experiment": ["experiment", "run", "{fx}/tiny_experiment.yaml", "--out", "{out}", "--no-progress"],
-    "compare": ["compare", MARKIN, "--duration", "0.5", "--out", "{out}"],
+    "compare": ["compare", HALF, "--duration", "0.5", "--out", "{out}"],
     "export": ["export", MARKIN, "--to", "neuroml", "-o", "{out}"],
     "graph": ["graph", MARKIN, "-o", "{out}/g.svg"],
     "render": ["render", "{tree}/bodies/cat.yaml", "--duration", "0.05", "--out", "{out}/v.mp4"],

@@ -44,7 +44,21 @@ def make_fixtures(root: Path) -> dict[str, str]:
     f = {"fx": str(fx), "tree": str(tree), "py": sys.executable}
     _hostile(fx)
     _specs(fx, tree)
+    _lems(fx, tree)
     return f
+
+
+def _lems(fx: Path, tree: Path) -> None:
+    """A LEMS document to import: the single-joint network exported (``fx/lems/LEMS_markin.xml``)."""
+    d = fx / "lems"
+    if (d / "LEMS_markin.xml").is_file():
+        return
+    from neurodsl.interchange.neuroml.export import export_network
+    from neurodsl.lang.resolve import load_network
+
+    exp = export_network(load_network(tree / "networks" / "markin2010_single_joint.yaml"))
+    exp.write(d)
+    (d / exp.simulation).rename(d / "LEMS_markin.xml")
 
 
 def _hostile(fx: Path) -> None:

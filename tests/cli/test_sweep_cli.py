@@ -151,7 +151,7 @@ def test_a_four_limb_sweep_reports_the_gait(tmp_path):
         (("--set", "dd=1.0"), "unknown variable 'dd'"),
         (("--method", "rk5"), "--method: unknown method 'rk5'"),
         (("--dt", "0"), "--dt: must be > 0 ms"),
-        (("--min-amplitude", "-1"), "--min-amplitude: must be a finite number ≥ 0"),
+        (("--min-amplitude", "-1"), "--min-amplitude: must be a finite number 0 to 1e+09"),
         (("--neural-noise", "-1"), "--neural-noise: must be a finite number 0 to 100 mV"),
         (("--values", "1:2:0"), "--values: '1:2:0' asks for 0 values"),
     ],

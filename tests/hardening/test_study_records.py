@@ -73,5 +73,15 @@ def test_a_broken_best_yaml_is_refused(tmp_path, best, msg, capsys):
 def test_a_good_record_loads(tmp_path):
     from neurodsl.compare.study_spec import load_study
 
-    st = load_study(_study(tmp_path, HEAD + "0,1,1,1,4,0,1\n1,2,1.5,2,4,0,1\n"))
-    assert st.topologies[0].fitness == 1.0 and st.topologies[0].values == {"d": 1.4}
+    st = load_study(
+        _study(tmp_path, HEAD + "0,1,1,1,4,0,1\n1,2,1.5,2,4,0,1\n", "fitness: 2.0\nvariables: {d: 1.4}\n")
+    )
+    assert st.topologies[0].fitness == 2.0 and st.topologies[0].values == {"d": 1.4}
+
+
+def test_a_best_yaml_of_another_run_is_refused(tmp_path, capsys):
+    """best.yaml's fitness must be the history's best so far (a NaN history, a copied best.yaml)."""
+    code, err = _cli(["validate", _study(tmp_path, HEAD + "0,1,1,1,4,0,1\n1,2,1.5,2,4,0,1\n")], capsys)
+    assert (
+        code == 2 and "best.yaml's fitness 1 is not the history's best so far (2 in generation 1)" in err
+    ), err

@@ -59,7 +59,11 @@ CASES = [
         lambda d: ["tune", d / "tiny.yaml", "--out", "/proc/neurodsl"],
         "cannot create",
     ),
-    ("graph of an empty file", lambda d: ["graph", d / "empty.yaml", "-o", d / "g.svg"], "nothing to draw"),
+    (
+        "graph of an empty file",
+        lambda d: ["graph", d / "empty.yaml", "-o", d / "g.svg"],
+        "the file is empty: not a network",
+    ),
     ("plot --window -1", lambda d: ["plot", d / "run", "--window", "-1"], "--window: must be > 0 s"),
     ("plot of garbage history.json", lambda d: ["plot", _garbage_history(d)], "not a tuning history"),
     (

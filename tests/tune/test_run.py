@@ -137,15 +137,15 @@ def test_cmaes_behind_the_same_interface_resumes_identically(tmp_path):
 
 
 def test_failed_evaluations_get_the_worst_fitness_and_are_logged(tmp_path):
-    # d up to 1e300: part of the initial population blows up
+    # d up to 1e9 (the largest number a file may hold): part of the initial population blows up
     p = tmp_path / "bad.yaml"
     p.write_text(
         SPEC.replace("METHOD", "ga")
-        .replace("  d: spec", "  d: [0.5, 1.0e300]")
+        .replace("  d: spec", "  d: [0.5, 1.0e9]")
         .replace("generations: 4", "generations: 2")
     )
     job = job_from_problem(load_tune_spec(p))
-    out = evaluate_chunk(job, [[1e300, 0.4], [1.4, 0.41]])
+    out = evaluate_chunk(job, [[1e9, 0.4], [1.4, 0.41]])
     assert np.isnan(out[0].fitness) and out[0].error
     assert np.isfinite(out[1].fitness) and out[1].error is None
     res = run_tuning(p, tmp_path / "r", workers=1, progress=False, plot=False)
@@ -249,7 +249,7 @@ def test_failure_log_of_an_interrupted_generation_is_not_duplicated(tmp_path, mo
     p = tmp_path / "bad.yaml"
     p.write_text(
         SPEC.replace("METHOD", "ga")
-        .replace("  d: spec", "  d: [0.5, 1.0e300]")
+        .replace("  d: spec", "  d: [0.5, 1.0e9]")
         .replace("generations: 4", "generations: 3")
     )
     ref = run_tuning(p, tmp_path / "ref", workers=1, progress=False, plot=False)
@@ -278,7 +278,7 @@ def test_a_run_where_every_candidate_fails_says_so_and_writes_no_best(tmp_path):
     p = tmp_path / "allbad.yaml"
     p.write_text(
         SPEC.replace("METHOD", "ga")
-        .replace("  d: spec", "  d: {bounds: [1.0e300, 1.0e301], init: 1.0e300}")
+        .replace("  d: spec", "  d: {bounds: [1.0e8, 1.0e9], init: 1.0e8}")
         .replace("  w_rg_in: [0.1, 1.0]\n", "")
         .replace("generations: 4", "generations: 1")
     )

@@ -28,6 +28,7 @@ from pathlib import Path
 from lxml import etree
 
 from ...core.errors import SpecError
+from ...core.outputs import claim, write_atomic
 from ...core.units import TIME, Dim, parse_quantity
 from ...lang.network import ResolvedNetwork
 from ...lang.numeric import evaluate
@@ -68,17 +69,14 @@ class NeuroMLExport:
     record: dict = field(default_factory=dict)
 
     def write(self, out_dir: str | Path) -> list[Path]:
-        """Write every file (and ``NAME.export.json``) into ``out_dir``."""
-        d = Path(out_dir)
-        d.mkdir(parents=True, exist_ok=True)
-        paths = []
-        for fname, data in self.files.items():
-            (d / fname).write_bytes(data)
-            paths.append(d / fname)
-        rec = d / f"{self.name}.export.json"
-        rec.write_text(
-            json.dumps({**self.record, "omitted": [asdict(o) for o in self.omitted]}, indent=1) + "\n"
-        )
+        """Write every file (and ``NAME.export.json``) into ``out_dir``, held for this process while
+        it writes (:func:`~neurodsl.core.outputs.claim`), each file whole."""
+        with claim(out_dir, "neurodsl export") as d:
+            paths = [write_atomic(d / fname, data) for fname, data in self.files.items()]
+            rec = write_atomic(
+                d / f"{self.name}.export.json",
+                json.dumps({**self.record, "omitted": [asdict(o) for o in self.omitted]}, indent=1) + "\n",
+            )
         return [*paths, rec]
 
 

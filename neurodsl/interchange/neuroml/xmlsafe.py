@@ -1,10 +1,15 @@
-"""Reading XML safely: lxml without entities, DTDs or the network, within a size limit."""
+"""Reading XML safely: lxml without entities, DTDs or the network, of regular files only and never
+past a limit in bytes read (:func:`neurodsl.core.files.read_regular`: a device, a FIFO, a directory
+is refused before it is read)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 from lxml import etree
+
+from ...core.errors import SpecError
+from ...core.files import read_regular
 
 __all__ = ["parse_xml", "XMLReadError", "MAX_BYTES"]
 
@@ -22,9 +27,10 @@ class XMLReadError(ValueError):
 def parse_xml(path: str | Path) -> etree._Element:
     """The root element of ``path``: no entity resolution, no DTD loading, no network access."""
     p = Path(path)
-    size = p.stat().st_size
-    if size > MAX_BYTES:
-        raise XMLReadError(f"{p.name} is {size} bytes: larger than the {MAX_BYTES} bytes the importer reads")
+    try:
+        data = read_regular(p, MAX_BYTES, "a NeuroML/LEMS document")
+    except SpecError as e:
+        raise XMLReadError(e.diagnostics[0].message) from None
     parser = etree.XMLParser(
         resolve_entities=False,
         no_network=True,
@@ -34,7 +40,6 @@ def parse_xml(path: str | Path) -> etree._Element:
         remove_comments=True,
         remove_pis=True,
     )
-    data = p.read_bytes()
     if b"<!DOCTYPE" in data or b"<!ENTITY" in data:
         raise XMLReadError(f"{p.name}: document type declarations and entities are not read")
     try:
