@@ -62,7 +62,8 @@ def main() -> None:
         return
     a.out.parent.mkdir(parents=True, exist_ok=True)
     s = run_all(cases, a.root, a.out, a.only)
-    s["neurodsl"] = str(Path(sys.modules["neurodsl"].__file__).parent)
+    repo = Path(__file__).resolve().parents[2]  # the code attacked, relative to this checkout
+    s["neurodsl"] = os.path.relpath(Path(sys.modules["neurodsl"].__file__).parent, repo)
     a.out.write_text(json.dumps(s, indent=1))
     print(json.dumps({"cases": s["cases"], "findings": s["findings"]}, indent=1))
 
