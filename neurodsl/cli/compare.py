@@ -52,6 +52,9 @@ def register(app: typer.Typer) -> None:
         ),
         page: Path = typer.Option(None, "--page", help="with --study-page: the docs page to update"),
         progress: bool = typer.Option(True, help="with --study: show a progress bar"),
+        status: bool = typer.Option(
+            False, "--status", help="with --study: write where its tuning stands (status.md), run nothing"
+        ),
     ) -> None:
         """Compare CPG topologies on the same body, task and metrics (table + figures); with --study,
         the topology study: each topology with its tuned values through the same experiments."""
@@ -59,6 +62,8 @@ def register(app: typer.Typer) -> None:
 
         if study_page is not None:
             return _study_page(study_page, page)
+        if study is not None and status:
+            return _study_status(study, out, figures)
         if study is not None:
             return _study(study, out, workers, resume, figures, progress)
         if not specs or out is None:
@@ -79,6 +84,16 @@ def register(app: typer.Typer) -> None:
         )
         typer.echo((out / "compare.md").read_text())
         typer.echo("wrote " + ", ".join(str(p) for p in res.files))
+
+
+def _study_status(study: Path, out: Path | None, figures: bool) -> None:
+    from ..compare.study_status import study_status
+
+    if out is None:
+        raise SpecError("compare --study --status: give --out DIR (the study's output)")
+    study_status(find_input(study, "study"), out, figures=figures)
+    typer.echo((out / "status.md").read_text())
+    typer.echo(f"wrote {out / 'status.json'}, status.md" + (", the motor-pattern figures" if figures else ""))
 
 
 def _study(study: Path, out: Path | None, workers: int, resume: bool, figures: bool, progress: bool) -> None:

@@ -321,13 +321,17 @@ def _staged_tables(T: list[dict], h: str) -> list[str]:
         "|---" * (len(staged[0]["tuning"]["seeds"]) + 1) + "|",
     ]
     for t in staged:
-        fw = t["tuning"]["first_walk_candidates"]
-        out.append(
-            f"| {t['label']} | "
-            + " | ".join(str(fw.get(str(s)) or "never") for s in t["tuning"]["seeds"])
-            + " |"
-        )
+        fw, chain = t["tuning"]["first_walk_candidates"], t["tuning"]["stages"]
+        cells = [str(fw[str(s)]) if fw.get(str(s)) else _not_walked(chain, s) for s in t["tuning"]["seeds"]]
+        out.append(f"| {t['label']} | " + " | ".join(cells) + " |")
     return out
+
+
+def _not_walked(chain: list[dict], seed: int) -> str:
+    """``never`` once the seed's last stage is finished, ``not yet`` while its chain is running."""
+    last = next((p for p in chain[-1]["per_seed"] if p["seed"] == seed), None) if chain else None
+    done = last is None or last["generations"] >= last.get("planned_generations", 0)
+    return "never" if done else "not yet"
 
 
 def _csv(doc: dict) -> str:

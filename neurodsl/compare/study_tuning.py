@@ -35,6 +35,7 @@ from ..tune.run import resume_tuning, run_tuning
 __all__ = [
     "stage_name",
     "stage_dir",
+    "stage_generations",
     "run_stages",
     "stages_record",
     "best_values",
@@ -63,8 +64,8 @@ def _history(d: Path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
-def _generations_of(spec: Path) -> int:
-
+def stage_generations(spec: Path) -> int:
+    """The generations a stage's tuning spec plans."""
     return int(load_tune_spec(spec).spec.optimizer.generations)
 
 
@@ -73,7 +74,7 @@ def _finished(d: Path, spec: Path) -> bool:
     if (d / CHECKPOINT).is_file():
         ck = load_checkpoint(d)
         return int(ck["generation"]) >= int(ck["target_generations"])
-    return (d / "best.yaml").is_file() and len(_history(d)) >= _generations_of(spec)
+    return (d / "best.yaml").is_file() and len(_history(d)) >= stage_generations(spec)
 
 
 def _run(spec: Path, d: Path, seed: int, start: Optional[Path], workers) -> None:
@@ -168,7 +169,7 @@ def stages_record(topology, out: Path, seeds: list[int]) -> dict:
 
 
 def _stage(topology, out: Path, seeds: list[int], spec: Path, seen: dict, first_walk: dict) -> dict:
-    per = []
+    per, planned = [], stage_generations(spec)
     for s in seeds:
         d = stage_dir(out, topology.name, s, spec)
         curve, seen[s], first = _curve(_history(d), seen[s])
@@ -179,6 +180,7 @@ def _stage(topology, out: Path, seeds: list[int], spec: Path, seen: dict, first_
                 "seed": s,
                 "dir": record_path(d),
                 "generations": len(curve),
+                "planned_generations": planned,
                 "candidates": int(sum(int(r["evaluated"]) for r in _history(d))),
                 "best_fitness": _best_fitness(d),
                 "curve": curve,
@@ -189,6 +191,7 @@ def _stage(topology, out: Path, seeds: list[int], spec: Path, seen: dict, first_
         "spec": record_path(spec),
         "per_seed": per,
         "candidates": per[0]["candidates"] if per else 0,
+        "finished_seeds": sum(p["generations"] >= planned for p in per),
         "best_fitness": _spread([p["best_fitness"] for p in per]),
     }
     if _is_motor(spec):

@@ -122,3 +122,49 @@ def test_a_finished_staged_study_resumes_without_running_again(staged):
     again = run_study(d / "study.yaml", d / "out", workers=1, resume=True, figures=False)
     assert {p: p.stat().st_mtime_ns for p in marks} == marks
     assert json.dumps(again["topologies"], sort_keys=True) == json.dumps(doc["topologies"], sort_keys=True)
+
+
+def test_the_status_of_a_running_study_says_how_far_each_stage_got_and_runs_nothing(staged, tmp_path):
+    import shutil
+
+    from neurodsl.compare.study_status import study_status
+
+    d, _ = staged
+    out = tmp_path / "out"
+    shutil.copytree(d / "out" / "tunes", out / "tunes")
+    free2 = stage_dir(out, "habu", 2, d / "t.free.yaml")
+    shutil.rmtree(free2)  # seed 2's last stage not started yet, and no walk of seed 2 so far
+    for stage in ("t.motor.yaml", "t.supported.yaml"):
+        h = stage_dir(out, "habu", 2, d / stage) / "history.csv"
+        rows = h.read_text().splitlines()
+        col = rows[0].split(",").index("walking") if "walking" in rows[0] else None
+        if col is not None:
+            rows[1:] = [
+                ",".join("0" if i == col else v for i, v in enumerate(r.split(","))) for r in rows[1:]
+            ]
+            h.write_text("\n".join(rows) + "\n")
+    before = sorted(p.relative_to(out) for p in out.rglob("*"))
+    doc = study_status(d / "study.yaml", out, figures=False)
+    after = sorted(p.relative_to(out) for p in out.rglob("*"))
+    assert [p for p in after if p.parts[0] == "tunes"] == [p for p in before if p.parts[0] == "tunes"]
+    assert not (out / "study.json").exists() and doc["status"] and doc["experiments"] == []
+    free = doc["topologies"][0]["tuning"]["stages"][2]
+    assert free["finished_seeds"] == 1 and [p["generations"] for p in free["per_seed"]] == [1, 0]
+    md, label = (out / "status.md").read_text(), doc["topologies"][0]["label"]
+    assert f"| {label} | free | 1/2 seeds done; seed 2: not started |" in md
+    assert f"| {label} | motor | 2/2 seeds done |" in md
+    walk_row = next(
+        line
+        for line in md.splitlines()
+        if line.startswith(f"| {label} |") and "seed" not in line and line.count("|") == 4
+    )
+    assert walk_row.split("|")[3].strip() == "not yet"  # seed 2 has not walked, and may yet
+    from typer.testing import CliRunner
+
+    from neurodsl.cli import app
+
+    r = CliRunner().invoke(
+        app, ["compare", "--study", str(d / "study.yaml"), "--out", str(out), "--status", "--no-figures"]
+    )
+    assert r.exit_code == 0, r.output
+    assert "1/2 seeds done; seed 2: not started" in r.output and "wrote" in r.output
