@@ -7,8 +7,8 @@
 # and goes through the same stages with the same budgets, fitness and optimiser seeds 1, 2, 3
 # (tunes/study/<topology>.<stage>.yaml, each runnable alone):
 #   motor      5,000 candidates: open loop on the shipped walk's sensor streams, fitted to its motor pattern
-#   supported  2,016 candidates: flat ground, the body-weight support lowered 60 % -> 30 % -> 10 % -> 0 % (one start each)
-#   free       1,008 candidates: flat ground, unsupported (two starts each)
+#   supported  2,016 candidates: flat ground, 10 s, the body-weight support lowered 60 % -> 30 % -> 10 % -> 0 % (one start each)
+#   free       1,008 candidates: flat ground, unsupported, 20 s episodes (two starts each)
 #   motor_emg  5,000 candidates (side stage, not continued): fitted to cat EMG timing instead
 # The experiments then run on each topology with its best seed's values.
 #

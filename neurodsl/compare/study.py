@@ -315,7 +315,7 @@ def _staged_tables(T: list[dict], h: str) -> list[str]:
             )
     out += [
         "",
-        f"{h} Candidates until the first candidate walks the 10 s task unsupported (per seed)",
+        f"{h} Candidates until the first candidate walks a whole training episode unsupported (per seed)",
         "",
         "| topology | " + " | ".join(f"seed {s}" for s in staged[0]["tuning"]["seeds"]) + " |",
         "|---" * (len(staged[0]["tuning"]["seeds"]) + 1) + "|",

@@ -25,7 +25,7 @@ parameters:  # everything: body (passive elements, output gains), rhythm, feedba
   beta: [0.0, 1.0]
   "m_*": spec
 optimizer: {method: cmaes, population: 24, generations: 42, seed: 1, sigma0: 0.05}
-task: {name: flat, duration: 10 s, record_every: 10, stop_on_fall: true, fall_height: 0.24 m, fall_angle: 35 deg}
+task: {name: flat, duration: 20 s, record_every: 10, stop_on_fall: true, fall_height: 0.24 m, fall_angle: 35 deg}  # 20 s: the first seed's 10 s walks fell at 9 s of a 60 s run
 evaluation: {seeds: [0, 1], posture_noise: 0.02 rad, neural_noise: 1 mV, aggregate: mean}
 fitness:  # the supported stage's, with a smooth speed gate: forward, at a walking speed
   locomotion_time: {weight: 1, min_speed: 0.05 m/s, window: 0.5 s, settle: 0.5 s, mode: longest}
