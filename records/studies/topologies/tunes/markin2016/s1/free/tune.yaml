@@ -48,7 +48,7 @@
  },
  "task": {
   "name": "flat",
-  "duration": 10.0,
+  "duration": 20.0,
   "record_every": 10,
   "fall_height": 0.24,
   "fall_angle": 0.6108652381980153,
