@@ -7,8 +7,8 @@ the JSON Schema of a kind.  Every problem is reported as ``file.yaml:line:col: p
 =============  ==============================================  ======================================
 kind           recognised by                                   checked by
 =============  ==============================================  ======================================
-network        ``neurodsl``, ``populations``, ``models``,      load + resolve + reference checks
-               ``circuits``, ``instances``, ``include``
+network        ``neurodsl``, ``populations``, ``models``,      load + resolve + reference checks (a part:
+               ``circuits``, ``instances``, ``include``        in the networks beside it that include it)
 tuning         ``neurodsl_tune``, or ``network`` with          :func:`neurodsl.tune.load_tune_spec`
                ``parameters``                                  (its network and tasks too)
 experiment     ``neurodsl_experiment``                         :func:`neurodsl.experiments.load_experiment`
@@ -49,7 +49,10 @@ def _network_check(p: Path):
     from ..graph.build import build_graph
     from ..lang.resolve import load_network
 
-    net = load_network(p)
+    try:
+        net = load_network(p)
+    except SpecError as e:
+        return _part_check(p, e)
     G = build_graph(net)
     ws = list(net.warnings) + list(G.graph.get("warnings", []))
     if not net.populations:
@@ -92,6 +95,35 @@ def body_override_text(net) -> str | None:
     if constants:
         parts.append(f"the muscle model's {', '.join(constants)}")
     return f"body.muscles overrides {path.name}'s values: " + "; ".join(parts)
+
+
+def _part_check(p: Path, err: SpecError):
+    """A file that is not a network on its own (names it does not define: an interlimb coupling, a
+    circuit's part) checked as a part: in the networks beside it, or one folder up, that include it;
+    its own problems reported as found there, an including network's other problems not."""
+    from ..core.paths import record_path
+    from ..lang.loader import includers
+    from ..lang.resolve import load_network
+
+    outer, checked = includers(p), []
+    for net_file in outer:
+        try:
+            load_network(net_file)
+        except SpecError as e:
+            own = [d for d in e.diagnostics if d.file and Path(d.file).resolve() == p.resolve()]
+            if own:
+                raise SpecError(own) from None
+            continue  # the including network's own problems: not the part's
+        checked.append(record_path(net_file))
+    if not checked:
+        hint = Diagnostic(
+            "not a network on its own; if it is a part, validate a network that includes it (none "
+            "beside it, or one folder up, does and loads)",
+            str(p),
+            severity="warning",
+        )
+        raise SpecError(list(err.diagnostics) + [hint]) from None
+    return f"a part, not a network on its own: checked as included by {', '.join(checked)}", []
 
 
 def _tuning_check(p: Path):
@@ -144,31 +176,40 @@ def _variables_check(p: Path):
 
 
 def _state_check(p: Path):
-    """A state file's values; when its ``network`` names a network file (relative to the state
-    file, as ``neurodsl simulate`` writes it), checked against that network too."""
+    """A state file's values (finite numbers or quantities); when it names its ``network`` (a file
+    relative to the state file, as ``neurodsl simulate`` writes it, or a shipped network's name),
+    checked against that network too — a name that resolves to no network file is an error, a
+    state file that names none says it was not checked against one."""
     import json
     import tempfile
 
-    from ..lang.initial import load_state_file
+    from ..core.paths import find_beside
+    from ..core.yamlio import relocated
+    from ..lang.initial import check_state_values, load_state_file
+    from ..lang.resolve import load_network
 
-    sf, _ = load_state_file(p)
-    net = (p.parent / sf.network) if sf.network else None
-    if net is not None and net.is_file():
-        from ..lang.resolve import load_network
-
-        with tempfile.TemporaryDirectory(
-            prefix="neurodsl-state-"
-        ) as d:  # a network that starts from the file
-            probe = Path(d) / "probe.yaml"
-            probe.write_text(
-                f"neurodsl: 1\ninclude: [{json.dumps(str(net.resolve()))}]\n"
-                f"initial: {{file: {json.dumps(str(p.resolve()))}}}\n"
-            )
-            load_network(probe)
+    sf, doc = load_state_file(p)
+    check_state_values(sf, doc)
     n = sum(len(v) for v in sf.state.values())
-    return f"{len(sf.state)} populations, {n} values" + (
-        f", checked against {sf.network}" if net and net.is_file() else ""
-    ), []
+    head = f"{len(sf.state)} populations, {n} values"
+    if not sf.network:
+        return head + ", not checked against a network (the file names none)", []
+    net = find_beside(p.resolve().parent, sf.network, "network")
+    try:
+        load_network(net)
+    except SpecError as e:
+        raise relocated(e, doc.source, ("network",)) from None
+    with tempfile.TemporaryDirectory(prefix="neurodsl-state-") as d:  # a network that starts from the file
+        probe = Path(d) / "probe.yaml"
+        probe.write_text(
+            f"neurodsl: 1\ninclude: [{json.dumps(str(net.resolve()))}]\n"
+            f"initial: {{file: {json.dumps(str(p.resolve()))}}}\n"
+        )
+        try:
+            load_network(probe)
+        except SpecError as e:
+            raise relocated(e, doc.source, ("network",)) from None
+    return head + f", checked against {sf.network}", []
 
 
 def _models():

@@ -21,7 +21,18 @@ from ..analysis.rhythm import MIN_AMPLITUDE
 from ..core import integrators
 from ..core.errors import SpecError, did_you_mean
 from ..core.paths import find_input
-from .args import count, echo_json, milliseconds, nonnegative, parse_sets, seconds
+from .args import (
+    FORCE_HELP,
+    MAX_NEURAL_NOISE_MV,
+    count,
+    echo_json,
+    fresh_output,
+    milliseconds,
+    nonnegative,
+    parse_sets,
+    seconds,
+)
+from .args import seed as seed_arg
 
 __all__ = ["register", "parse_values"]
 
@@ -133,20 +144,22 @@ def sweep(
         None, "--set", help="hold another variable at a value: NAME=VALUE"
     ),
     variables_file: Path = typer.Option(None, "--variables", help="variable file for the other variables"),
-    neural_noise: float = typer.Option(
-        0.0,
-        help="std (mV) of a perturbation of the membrane potentials "
-        "at the start of each value (breaks exact symmetries)",
+    neural_noise: str = typer.Option(
+        "0",
+        help="std of a perturbation of the membrane potentials at the start of each value "
+        "(breaks exact symmetries): mV, or with a unit",
     ),
     seed: int = typer.Option(0, help="seed of the --neural-noise perturbations"),
     out: Path = typer.Option(None, "--out", "-o", help="write sweep.json, sweep.png and each value's traces"),
     traces: bool = typer.Option(True, help="with --out, keep each value's run directory under values/"),
     as_json: bool = typer.Option(False, "--json"),
     progress: bool = typer.Option(True, help="show a progress bar"),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Run the network at several values of one variable; per value: frequency, phase lags, gait."""
     from ..lang.resolve import load_network
 
+    fresh_output(out, force)
     spec = find_input(spec, "network")
     net = load_network(spec)
     checked = _options(
@@ -165,7 +178,8 @@ def sweep(
     )
     vals = checked[0]
     cn, fixed = _compile(net, variable, set_, variables_file)
-    neural_noise = nonnegative(neural_noise, "--neural-noise", "mV")
+    neural_noise = nonnegative(neural_noise, "--neural-noise", "mV", maximum=MAX_NEURAL_NOISE_MV)
+    seed = seed_arg(seed)
     run_kw, row_kw, about = _settings(checked, fixed, carry_state, method, substeps, neural_noise, seed)
     rows = _run(
         cn, spec, variable, vals, run_kw, row_kw, out, traces, progress and sys.stderr.isatty(), about
@@ -224,12 +238,13 @@ def _report(rows, variable, as_json) -> None:
         typer.echo(format_row(r, variable))
     from ..analysis.sweep import gait_transitions
 
-    for tr in gait_transitions(rows, variable):
-        a, b = tr["between"]
-        typer.echo(
-            f"{tr['direction'] or 'gait'}: {tr['from']} -> {tr['to']} "
-            f"between {variable} = {a:.4g} and {b:.4g}"
-        )
+    for key, rule in (("gait", ""), ("gait_table2", " (Danner et al. 2017, Table 2)")):
+        for tr in gait_transitions(rows, variable, key):
+            a, b = tr["between"]
+            typer.echo(
+                f"{tr['direction'] or 'gait'}{rule}: {tr['from']} -> {tr['to']} "
+                f"between {variable} = {a:.4g} and {b:.4g}"
+            )
 
 
 def _run(cn, spec, variable, vals, run_kw, row_kw, out, traces, show, about) -> list[dict]:
@@ -272,6 +287,7 @@ def _run(cn, spec, variable, vals, run_kw, row_kw, out, traces, show, about) -> 
                 "carry_state": run_kw["carry"],
                 **about,
                 "transitions": gait_transitions(rows, variable),
+                "transitions_table2": gait_transitions(rows, variable, "gait_table2"),
                 "rows": rows,
                 "run": {**metas[0], "variables": [m["variables"] for m in metas]},
             }

@@ -20,7 +20,6 @@ common gait and the fraction of cycles in the PF order.
 
 from __future__ import annotations
 
-import csv
 import json
 import time
 from collections import Counter
@@ -29,13 +28,15 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from ..core.outputs import claim, write_atomic
+from ..core.files import read_json_record
+from ..core.outputs import claim, ensure_dir, write_atomic
 from ..core.paths import record_path
 from ..experiments import load_experiment, run_experiment
 from ..experiments.report import load_results
 from ..graph.counts import structure
-from ..integrate.results import package_versions
+from ..integrate.results import package_versions, warn_other_physics
 from ..lang.resolve import load_network
+from ..tune.records import load_history
 from .motor_figures import motor_figures
 from .study_figures import study_figures
 from .study_spec import Study, Topology, load_study
@@ -53,12 +54,16 @@ def run_study(
     resume: bool = False,
     figures: bool = True,
     progress: Optional[Callable[[int, int, str], None]] = None,
+    fresh: bool = False,
 ) -> dict:
-    """Run the study into ``out`` (see the module doc); its record (``study.json``)."""
+    """Run the study into ``out`` (see the module doc); its record (``study.json``).  ``fresh``: its
+    stages and experiments run again, over what ``out`` holds."""
     st = study if isinstance(study, Study) else load_study(study)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = ensure_dir(out)
     with claim(out, "neurodsl compare --study"):
+        if (out / STUDY_FILE).is_file():  # a study there, continued or run again
+            doc = read_json_record(out / STUDY_FILE, "a study record")
+            warn_other_physics(doc.get("versions") if isinstance(doc, dict) else None, out / STUDY_FILE)
         for t in st.topologies:  # the stages of every tuned topology, then its best seed's values run
             if t.stages or t.side_stages:
                 run_stages(
@@ -67,6 +72,7 @@ def run_study(
                     st.spec.seeds,
                     workers=workers,
                     tick=None if progress is None else (lambda label: progress(0, 0, label)),
+                    fresh=fresh,
                 )
                 t.values, _ = best_values(t, out, st.spec.seeds)
         plans = [
@@ -88,6 +94,7 @@ def run_study(
                     workers=workers,
                     resume=resume and d.is_dir(),
                     figures=False,
+                    fresh=fresh,
                     progress=None
                     if progress is None
                     else (lambda k, n, base=done_before, lab=label: progress(base + k, total, lab)),
@@ -159,16 +166,16 @@ def _rel(p: Path) -> str:
 def _tuning_record(t: Topology) -> dict:
     stages, seen = [], 0
     for d in t.tuning:
-        with (d / "history.csv").open() as f:
-            rows = list(csv.DictReader(f))
-        evaluated = [int(r["evaluated"]) for r in rows]
-        best = [float(r["best_so_far"]) for r in rows]
+        rows = load_history(d / "history.csv")  # checked when the study was loaded
+        evaluated = [r["evaluated"] for r in rows]
+        best = [r["best_so_far"] for r in rows]
+        known = [b for b in best if b is not None]
         stages.append(
             {
                 "dir": _rel(d),
                 "generations": len(rows),
                 "candidates": int(sum(evaluated)),
-                "best_fitness": max(best) if best else None,
+                "best_fitness": max(known) if known else None,
                 "curve": [[seen + int(c), b] for c, b in zip(np.cumsum(evaluated), best)],
             }
         )
@@ -353,8 +360,10 @@ def page_block(doc: dict) -> str:
     return f"{BEGIN}\n{study_markdown(doc, level=3)}{END}"
 
 
-def update_page(text: str, doc: dict) -> str:
-    """``text`` with its study block replaced by the record's (the page must have the markers)."""
+def update_page(text: str, doc: dict, what: str | None = None) -> str:
+    """``text`` with its study block replaced by the record's (the page must have the markers); a
+    warning when the record (``what``) was made with other physics than the installed."""
+    warn_other_physics(doc.get("versions"), what or f"the record of study {doc.get('study')}")
     a, b = text.find(BEGIN), text.find(END)
     if a < 0 or b < a:
         raise ValueError(f"the page has no study block (a line '{BEGIN}' ... '{END}')")

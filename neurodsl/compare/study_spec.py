@@ -27,18 +27,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Optional, Union
+from typing import ClassVar, Optional
 
-from pydantic import Field, StrictInt
+from pydantic import Field
 
 from ..core.errors import Collector, SpecError, did_you_mean
-from ..core.validation import StrictModel, validate_document
+from ..core.validation import StrictModel, validate_document, versioned
 from ..core.yamlio import load_yaml
 from ..experiments import shipped_experiments
 from ..experiments.spec import load_experiment
 from ..lang.resolve import load_network
 from ..lang.varfile import load_variables
 from ..tune.problem import load_tune_spec
+from ..tune.records import load_record
 
 __all__ = ["StudySpec", "Study", "Topology", "load_study"]
 
@@ -62,7 +63,8 @@ class TopologySpec(StrictModel):
 
 
 class StudySpec(StrictModel):
-    neurodsl_study: Union[StrictInt, str] = 1
+    file_kind: ClassVar[str] = "a study file"
+    neurodsl_study: versioned(("1",), "study file") = 1
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
     description: str = ""
     topologies: dict[str, TopologySpec] = Field(min_length=1)
@@ -127,7 +129,7 @@ def load_study(path: str | Path) -> Study:
                     )
                 )
     c.raise_if_errors()
-    return Study(spec, src.file, p.read_text(encoding="utf-8"), topologies, experiments, c.warnings)
+    return Study(spec, src.file, doc.text, topologies, experiments, c.warnings)
 
 
 def _topology(key: str, ts: TopologySpec, base: Path, src, c: Collector) -> Optional[Topology]:
@@ -145,20 +147,18 @@ def _topology(key: str, ts: TopologySpec, base: Path, src, c: Collector) -> Opti
         )
         return None
     dirs, values, fitness = [], {}, None
-    for i, d in enumerate(ts.tuning):
-        dp = (base / d).resolve()
-        missing = [f for f in ("best.yaml", "history.csv") if not (dp / f).is_file()]
-        if missing:
-            c.add(
-                src.diag(
-                    ("topologies", key, "tuning", i), f"{dp} is not a finished tuning run (no {missing[0]})"
-                )
-            )
+    for i, d in enumerate(ts.tuning):  # each record read and checked now, before anything runs
+        dp, where = (base / d).resolve(), ("topologies", key, "tuning", i)
+        if not dp.is_dir():
+            c.add(src.diag(where, f"{dp} is not a finished tuning run (not a folder)"))
+            continue
+        try:
+            values, fitness, _ = load_record(dp)
+        except SpecError as e:
+            c.add(src.diag(where, f"{dp} is not a finished tuning run (its records: below)"))
+            c.extend(e.diagnostics)
             continue
         dirs.append(dp)
-    if dirs and len(dirs) == len(ts.tuning):
-        values = load_variables(dirs[-1] / "best.yaml")
-        fitness = _best_fitness(dirs[-1] / "best.yaml")
     if ts.values is not None:
         values = _values_file(key, ts.values, base, src, c)
     stages = [
@@ -198,12 +198,6 @@ def _stage(key: str, kind: str, i: int, x: str, net: Path, base: Path, src, c: C
     if Path(pr.network_path).resolve() != net:
         c.add(src.diag(where, f"{p.name} tunes {pr.network_path}, not this topology's network {net}"))
     return p
-
-
-def _best_fitness(best: Path) -> Optional[float]:
-    data = load_yaml(best).data
-    f = data.get("fitness") if isinstance(data, dict) else None
-    return float(f) if isinstance(f, (int, float)) else None
 
 
 def _experiment(i: int, x: str, base: Path, src, c: Collector) -> Optional[Path]:

@@ -17,7 +17,6 @@ muscle (:func:`motor_report`), the motoneuron phases the topology cannot produce
 
 from __future__ import annotations
 
-import csv
 import math
 from pathlib import Path
 from typing import Callable, Optional
@@ -30,6 +29,7 @@ from ..lang.varfile import load_variables
 from ..tune.checkpoint import CHECKPOINT, load_checkpoint
 from ..tune.motor import absolute_options, build_stage, fit_of
 from ..tune.problem import load_tune_spec
+from ..tune.records import load_history
 from ..tune.run import resume_tuning, run_tuning
 
 __all__ = [
@@ -58,10 +58,7 @@ def stage_dir(out: Path, topology: str, seed: int, spec: Path) -> Path:
 
 def _history(d: Path) -> list[dict]:
     p = d / "history.csv"
-    if not p.is_file():
-        return []
-    with p.open() as f:
-        return list(csv.DictReader(f))
+    return load_history(p) if p.exists() else []
 
 
 def stage_generations(spec: Path) -> int:
@@ -77,8 +74,11 @@ def _finished(d: Path, spec: Path) -> bool:
     return (d / "best.yaml").is_file() and len(_history(d)) >= stage_generations(spec)
 
 
-def _run(spec: Path, d: Path, seed: int, start: Optional[Path], workers) -> None:
-
+def _run(spec: Path, d: Path, seed: int, start: Optional[Path], workers, fresh: bool = False) -> None:
+    """One stage's run: read back when finished, resumed when interrupted (``fresh``: run again)."""
+    if fresh:
+        run_tuning(spec, d, workers=workers, progress=False, plot=True, seed=seed, start=start, fresh=True)
+        return
     if _finished(d, spec):
         return
     if (d / CHECKPOINT).is_file():
@@ -88,7 +88,12 @@ def _run(spec: Path, d: Path, seed: int, start: Optional[Path], workers) -> None
 
 
 def run_stages(
-    topology, out: Path, seeds: list[int], workers=None, tick: Optional[Callable[[str], None]] = None
+    topology,
+    out: Path,
+    seeds: list[int],
+    workers=None,
+    tick: Optional[Callable[[str], None]] = None,
+    fresh: bool = False,
 ) -> None:
     """Every stage of ``topology`` (a :class:`~neurodsl.compare.study_spec.Topology`) with every seed."""
     for seed in seeds:
@@ -97,12 +102,12 @@ def run_stages(
             d = stage_dir(out, topology.name, seed, spec)
             if tick:
                 tick(f"{topology.name} s{seed} {stage_name(spec)}")
-            _run(spec, d, seed, None if prev is None else prev / "best.yaml", workers)
+            _run(spec, d, seed, None if prev is None else prev / "best.yaml", workers, fresh)
             prev = d
         for spec in topology.side_stages:
             if tick:
                 tick(f"{topology.name} s{seed} {stage_name(spec)}")
-            _run(spec, stage_dir(out, topology.name, seed, spec), seed, None, workers)
+            _run(spec, stage_dir(out, topology.name, seed, spec), seed, None, workers, fresh)
 
 
 def _best_fitness(d: Path) -> Optional[float]:

@@ -25,12 +25,44 @@ not match is an error (:class:`UnitError`).
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 
 from .errors import did_you_mean
 
-__all__ = ["Dim", "Quantity", "UnitError", "parse_quantity", "parse_unit", "DIMENSIONLESS", "dim_name"]
+__all__ = [
+    "Dim",
+    "Quantity",
+    "UnitError",
+    "parse_quantity",
+    "parse_unit",
+    "DIMENSIONLESS",
+    "dim_name",
+    "MAX_MAGNITUDE",
+    "magnitude_problem",
+    "in_unit",
+]
+
+#: the largest magnitude a number of a network may have in the canonical units (ms, mV, pF, nS,
+#: pA; a dimensionless number — a weight, a gain, a gating variable — as it is): a million times
+#: the scale of any neuron model (tens of mV, pA to nA, time constants of ms to minutes), far
+#: past where a value means anything, yet short of where float arithmetic on it overflows
+MAX_MAGNITUDE = 1e9
+
+
+def magnitude_problem(v: float) -> str | None:
+    """What is wrong with ``v`` as a number of a network (not finite, or over
+    :data:`MAX_MAGNITUDE`), or None."""
+    if not math.isfinite(v):
+        return f"not a finite number ({v})"
+    if abs(v) > MAX_MAGNITUDE:
+        return (
+            f"{v:g} is larger in magnitude than the {MAX_MAGNITUDE:g} a network's numbers may be "
+            "(in ms, mV, pF, nS, pA)"
+        )
+    return None
+
 
 BASES = ("T", "V", "I", "L", "M", "F", "A")  # time, voltage, current, length, mass, force, angle
 
@@ -245,3 +277,15 @@ def looks_like_quantity(x: object) -> bool:
         except UnitError:
             return False
     return False
+
+
+def in_unit(x: object, unit: str, what: str = "value") -> float:
+    """``x`` as a number of ``unit``: a bare number (``2``, ``"2"``) is in ``unit`` already, a
+    quantity (``"2 s"``, ``"500 ms"``, ``"5 deg"``, ``"10 mm"``) is converted to it — the one way
+    every option and spec field that names a unit reads its values.  A :class:`UnitError` for text
+    that is not a number with an optional unit, or a unit of another dimension."""
+    q = parse_quantity(x)
+    if q.dim is None:
+        return q.value
+    scale, dim = parse_unit(unit)
+    return q.to(dim, what) / scale

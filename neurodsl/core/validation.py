@@ -9,49 +9,71 @@ from __future__ import annotations
 
 import math
 import typing
-from typing import Annotated, Any, TypeVar
+from typing import Annotated, Any, ClassVar, TypeVar, Union
 
 from pydantic import (
     BaseModel,
     BeforeValidator,
     ConfigDict,
+    StrictInt,
     ValidationError,
     WithJsonSchema,
 )
 
 from .errors import Diagnostic, SpecError, did_you_mean
-from .units import Dim, UnitError, parse_quantity
+from .units import Dim, UnitError, dim_name, in_unit, parse_quantity, parse_unit
 from .yamlio import Document
 
-__all__ = ["validate_document", "pydantic_diagnostics", "StrictModel", "quantity"]
+__all__ = [
+    "validate_document",
+    "pydantic_diagnostics",
+    "StrictModel",
+    "quantity",
+    "not_declared",
+    "versioned",
+]
 
 
 class StrictModel(BaseModel):
     """The base of every spec model: unknown keys are errors (with a did-you-mean)."""
 
     model_config = ConfigDict(extra="forbid", populate_by_name=True)
+    #: what a file of this model is called in messages (the models of whole files set it)
+    file_kind: ClassVar[str] = "a neurodsl file of this kind"
 
 
-def quantity(dim: Dim, what: str, scale: float = 1.0, unit: str = "", example: str = ""):
-    """A float field that takes a bare number (in the field's documented ``unit``) or a quantity
-    string such as ``"0.5 s"``, converted to canonical units and then multiplied by ``scale``
-    (e.g. 1e-3: canonical ms → s).  Booleans and non-finite values are refused.  Its JSON Schema
-    says "a number or a string", so editors accept the unit strings the loader accepts."""
+def versioned(versions: tuple[str, ...], what: str):
+    """The type of a file's version field (``neurodsl: 1``, ``neurodsl_tune: 1``, ...): a number or
+    text that is one of ``versions``; anything else (``lots``, ``2``, ``true``, ``null``, a list) is
+    an error naming the versions this release reads."""
+
+    def check(v):
+        ok = isinstance(v, (int, float, str)) and not isinstance(v, bool) and str(v).strip() in versions
+        if not ok:
+            raise ValueError(
+                f"unknown {what} version {v!r} (this neurodsl reads version {', '.join(versions)})"
+            )
+        return v
+
+    schema = {"anyOf": [{"type": "integer"}, {"type": "string"}], "description": f"{what} version"}
+    return Annotated[Union[StrictInt, float, str], BeforeValidator(check), WithJsonSchema(schema)]
+
+
+def quantity(dim: Dim, what: str, unit: str = "", example: str = ""):
+    """A float field that takes a bare number (in the field's ``unit``) or a quantity string such
+    as ``"0.5 s"``, converted to ``unit`` (:func:`neurodsl.core.units.in_unit`, the parser every
+    option shares; no ``unit``: canonical units).  Booleans and non-finite values are refused.  Its
+    JSON Schema says "a number or a string", so editors accept the unit strings the loader accepts."""
+    if unit and parse_unit(unit)[1] != dim:
+        raise ValueError(f"unit '{unit}' is not a {dim_name(dim)}")  # pragma: no cover - a typo here
 
     def conv(x):
         if x is None:
             return x
         try:
-            q = parse_quantity(x)
+            v = in_unit(x, unit, what) if unit else parse_quantity(x).to(dim, what)
         except UnitError as e:
             raise ValueError(str(e)) from None
-        if q.dim is None:
-            v = q.value
-        else:
-            try:
-                v = q.to(dim, what) * scale
-            except UnitError as e:
-                raise ValueError(str(e)) from None
         if not math.isfinite(v):
             raise ValueError(f"{what} must be finite, got {x!r}")
         return v
@@ -242,11 +264,21 @@ def _get(data: Any, path: tuple) -> Any:
     return cur
 
 
+def not_declared(file: str, model: type[BaseModel]) -> Diagnostic:
+    """The refusal of a file none of whose top-level keys is one of ``model``'s: it may be any file
+    (a path in a spec pointed at a password file, say), so not a word of it is quoted."""
+    what = getattr(model, "file_kind", "a neurodsl file of this kind")
+    shown = ", ".join(f"'{k}:'" for k in list(model.model_fields)[:3])
+    return Diagnostic(f"not {what}: none of its top-level keys is one it has ({shown}, ...): not read", file)
+
+
 def validate_document(doc: Document, model: type[M], prefix: tuple = ()) -> M:
     """Validate ``doc.data`` (or the sub-tree at ``prefix``) as ``model``; raise located errors."""
     data = _get(doc.data, prefix)
     if not isinstance(data, dict):
         raise SpecError(doc.source.diag(prefix, f"expected a mapping, got {type(data).__name__}"))
+    if not prefix and data and not set(map(str, data)) & set(model.model_fields):
+        raise SpecError(not_declared(doc.file, model))
     try:
         return model.model_validate(data)
     except ValidationError as err:

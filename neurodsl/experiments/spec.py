@@ -30,7 +30,7 @@ import itertools
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal, Optional, Union
+from typing import Any, ClassVar, Literal, Optional, Union
 
 from pydantic import Field, StrictFloat, StrictInt
 
@@ -39,8 +39,8 @@ from ..body.task_options import TASK_DEFAULTS, check_task_options
 from ..core import integrators, paths
 from ..core.errors import Collector, Diagnostic, SpecError, did_you_mean
 from ..core.units import ANGLE, DIMENSIONLESS, LENGTH, TIME, VOLTAGE
-from ..core.validation import StrictModel, quantity, validate_document
-from ..core.yamlio import Document, load_yaml
+from ..core.validation import StrictModel, quantity, validate_document, versioned
+from ..core.yamlio import Document, load_yaml, relocated
 from ..lang.resolve import load_network
 from ..lang.schedule import ScheduleSpec
 from ..lang.varfile import load_variables
@@ -56,11 +56,11 @@ __all__ = [
     "shipped_experiments",
 ]
 
-Seconds = quantity(TIME, "a time", 1e-3, "s", "8 s")
-Speed = quantity(LENGTH / TIME, "a speed", 1e3, "m/s", "0.1 m/s")
-Angle = quantity(ANGLE, "an angle", 1.0, "rad", "0.02 rad")
-MilliVolt = quantity(VOLTAGE, "a voltage", 1.0, "mV", "1 mV")
-Fraction = quantity(DIMENSIONLESS, "a fraction", 1.0, "", "0.02")
+Seconds = quantity(TIME, "a time", "s", "8 s")
+Speed = quantity(LENGTH / TIME, "a speed", "m/s", "0.1 m/s")
+Angle = quantity(ANGLE, "an angle", "rad", "0.02 rad")
+MilliVolt = quantity(VOLTAGE, "a voltage", "mV", "1 mV")
+Fraction = quantity(DIMENSIONLESS, "a fraction", "", "0.02")
 Scalar = Union[StrictInt, StrictFloat, str]
 
 #: tasks whose perturbation is aimed at a phase of the gait cycle (``repeat.phases``): those whose
@@ -71,8 +71,9 @@ AIMED_TASKS = aimed_tasks()
 class PaperResult(StrictModel):
     """The paper's result this experiment reproduces, and how ours is held against it:
 
-    * ``largest``: the largest value of ``condition`` at which at least ``rate`` of the runs
-      succeed, against ``value`` (reproduced when ours is at least the paper's);
+    * ``largest``: the largest value of ``condition`` below which every condition passes (at
+      least ``rate`` of its runs succeed, at that value and at every smaller one), against
+      ``value`` (reproduced when ours is at least the paper's);
     * ``speed_range``: the mean speeds of the successful runs over the conditions, against
       ``value``..``value_max`` (reproduced when ours spans the paper's range and rises with the
       condition);
@@ -122,7 +123,8 @@ class SuccessSpec(StrictModel):
 
 
 class ExperimentSpec(StrictModel):
-    neurodsl_experiment: Union[StrictInt, str] = 1
+    file_kind: ClassVar[str] = "an experiment file"
+    neurodsl_experiment: versioned(("1",), "experiment file") = 1
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
     description: str = ""
     paper: Optional[PaperResult] = None
@@ -232,7 +234,10 @@ def _resolve(spec: ExperimentSpec, doc: Document, text: str, base: Path) -> Expe
     net_path = (base / spec.network).resolve() if not Path(spec.network).is_absolute() else Path(spec.network)
     if not net_path.exists():
         raise SpecError(src.diag(("network",), f"no such network spec: {net_path}"))
-    net = load_network(net_path)
+    try:
+        net = load_network(net_path)
+    except SpecError as e:
+        raise relocated(e, src, ("network",)) from None
     names = list(net.variables)
     common = _values(spec.variables, ("variables",), base, names, src, c)
     variants = {}

@@ -15,6 +15,7 @@ from .network import (
     Monitor,
     Where,
 )
+from .noise import check_noise_method
 from .values import parse_value, time_ms
 
 __all__ = ["BindingSections"]
@@ -78,18 +79,31 @@ class BindingSections:
                     self.body_params.append(BodyBinding(target, pn, v.expr, bw))
 
     def check_simulation(self) -> None:
-        """The simulation defaults of this file: a known method, positive times, substeps >= 1."""
+        """The simulation defaults of this file: a known method that can take the network's noise
+        (unless a run names its own: ``method_override``, checked by the run), positive times,
+        substeps >= 1, a run of a sensible length."""
         sim = self.main_spec.simulation
+        noise = [] if self.method_override else list(self.noise.values())
         if sim is None:
+            problem = check_noise_method(self.simulation.method, noise)
+            if problem is not None:  # the default method: where the noise is written
+                n = next((n for n in noise if n.kind == "white"), noise[0])
+                self.scope.report(n.where, f"with the default method {self.simulation.method}: {problem}")
             return
         self.simulation = sim
         sw = Where(self.main_doc.file, ("simulation",))
-        problem = integrators.check_method(sim.method)
+        problem = integrators.check_method(sim.method) or check_noise_method(sim.method, noise)
         if problem is not None:
             self.scope.report(sw.child("method"), problem)
+        ms = {}
         for key in ("duration", "dt"):
-            v = time_ms(getattr(sim, key), sw.child(key), self.scope, what=key)
+            v = ms[key] = time_ms(getattr(sim, key), sw.child(key), self.scope, what=key)
             if v is not None and v <= 0:
                 self.scope.report(sw.child(key), f"{key} must be positive")
+                ms[key] = None
         if sim.substeps < 1:
             self.scope.report(sw.child("substeps"), "substeps must be greater than or equal to 1")
+        elif ms["duration"] is not None and ms["dt"] is not None:
+            problem = integrators.run_length_problem(ms["duration"], ms["dt"], sim.substeps)
+            if problem is not None:
+                self.scope.report(sw, problem)

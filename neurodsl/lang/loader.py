@@ -16,12 +16,23 @@ from typing import Any, Optional
 from pydantic import ValidationError
 
 from ..core.errors import Collector, Diagnostic, SpecError, did_you_mean
-from ..core.validation import pydantic_diagnostics
-from ..core.yamlio import Document, SourceMap, load_yaml
+from ..core.validation import not_declared, pydantic_diagnostics
+from ..core.yamlio import Document, SourceMap, load_declared, load_yaml
 from .network import Where
 from .schema import NetworkSpec
 
-__all__ = ["Loader", "Section", "library_docs", "library_models", "map_include_files"]
+__all__ = [
+    "Loader",
+    "Section",
+    "library_docs",
+    "library_models",
+    "map_include_files",
+    "includers",
+    "NETWORK_KEYS",
+]
+
+#: the top-level keys of a network file: a file with none of them is not read as one
+NETWORK_KEYS = tuple(NetworkSpec.model_fields)
 
 
 _LIBRARY_CACHE: dict[str, Any] = {}
@@ -135,10 +146,14 @@ class Loader:
             )
             return []
         try:
-            doc = load_yaml(path)
+            # a file a spec names must declare itself; the one a command is given is parsed first
+            doc = load_declared(path, NETWORK_KEYS, NetworkSpec.file_kind) if where else load_yaml(path)
         except SpecError as e:
-            if where and "no such file" in e.diagnostics[0].message:
+            d = e.diagnostics[0]
+            if where and "no such file" in d.message:
                 self.c.add(where.diag(self.sources, f"included file not found: {path}"))
+            elif where and not d.line:
+                self.c.add(where.diag(self.sources, f"{path}: {d.message}"))  # about the file as a whole
             else:
                 self.c.extend(e.diagnostics)
             return []
@@ -147,6 +162,9 @@ class Loader:
             self.files.append(str(path))
         if not isinstance(doc.data, dict):
             self.c.add(doc.source.diag((), "a network file must be a mapping at the top level"))
+            return []
+        if doc.data and not set(map(str, doc.data)) & set(NETWORK_KEYS):
+            self.c.add(not_declared(doc.file, NetworkSpec))  # any file: not a word of it quoted
             return []
         try:
             spec = NetworkSpec.model_validate(doc.data)
@@ -207,3 +225,28 @@ def map_include_files(include, fn) -> object:
         elif hasattr(entry, "keys") and isinstance(entry.get("file"), str):
             entry["file"] = fn(entry["file"])
     return include
+
+
+def includers(path: str | Path, limit: int = 3) -> list[Path]:
+    """Network files beside ``path`` or one folder up that include it (at most ``limit``, by
+    name): where a part — a file that is not a network on its own, such as an interlimb coupling
+    — is checked in context."""
+    target = Path(path).resolve()
+    out = []
+    for folder in (target.parent, target.parent.parent):
+        for cand in sorted(folder.glob("*.yaml")):
+            if cand.resolve() == target or target.name not in cand.read_text(
+                encoding="utf-8", errors="replace"
+            ):
+                continue
+            try:
+                inc = load_yaml(cand).data.get("include", [])
+            except (SpecError, AttributeError):
+                continue
+            found = []
+            map_include_files(inc if isinstance(inc, (list, str)) else [], lambda f: found.append(f) or f)
+            if any((cand.parent / f).resolve() == target for f in found if isinstance(f, str)):
+                out.append(cand)
+                if len(out) >= limit:
+                    return out
+    return out

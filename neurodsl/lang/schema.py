@@ -12,13 +12,13 @@ quantity or an expression string such as ``"2 * w_rg"``).
 from __future__ import annotations
 
 import re
-from typing import Any, Literal, Optional, Union
+from typing import Any, ClassVar, Literal, Optional, Union
 
 from pydantic import Field, field_validator, model_validator
 
 from ..core.anatomy import PHASES
 from ..core.errors import did_you_mean
-from ..core.validation import StrictModel
+from ..core.validation import StrictModel, versioned
 from .input_schema import (
     DriveSpec,
     DriveTargetSpec,
@@ -298,7 +298,9 @@ class IncludeSpec(StrictModel):
 class NetworkSpec(StrictModel):
     """A network file.  Every section is optional; ``include`` merges other files."""
 
-    neurodsl: Optional[Union[str, int, float]] = Field(None, description="language version, e.g. '1'")
+    file_kind: ClassVar[str] = "a neurodsl network file"
+
+    neurodsl: versioned(LANGUAGE_VERSIONS, "language") = Field(None, description="language version, e.g. '1'")
     name: Optional[str] = None
     description: Optional[str] = None
     include: list[Union[str, IncludeSpec]] = Field(
@@ -331,13 +333,4 @@ class NetworkSpec(StrictModel):
         for p in v:
             if not (p if isinstance(p, str) else p.file).strip():
                 raise ValueError("empty include path")
-        return v
-
-    @field_validator("neurodsl")
-    @classmethod
-    def _version(cls, v):
-        if v is not None and str(v).strip() not in LANGUAGE_VERSIONS:
-            raise ValueError(
-                f"unknown language version '{v}' (this neurodsl reads version {', '.join(LANGUAGE_VERSIONS)})"
-            )
         return v

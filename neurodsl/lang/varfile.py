@@ -19,23 +19,29 @@ reported by the network with a did-you-mean when the values are applied.
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
-from typing import Annotated, Optional, Union
+from typing import Annotated, ClassVar, Optional, Union
 
 from pydantic import AfterValidator, Field, StrictFloat, StrictInt
 
 from ..core.errors import Collector, SpecError
-from ..core.validation import StrictModel, validate_document
+from ..core.units import MAX_MAGNITUDE, magnitude_problem
+from ..core.validation import StrictModel, not_declared, validate_document
 from ..core.yamlio import Document, load_yaml
 
 __all__ = ["VariableFile", "load_variables", "load_variables_document", "is_variable_file"]
 
 Number = Union[StrictInt, StrictFloat]
+#: what a variable's name looks like (a key of the bare form of a variable file)
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_.-]*$")
 
 
 def _finite(x: float) -> float:
     if not math.isfinite(x):
         raise ValueError(f"must be a finite number, got {x}")
+    if abs(x) > MAX_MAGNITUDE:
+        raise ValueError(magnitude_problem(x))
     return x
 
 
@@ -44,6 +50,8 @@ FiniteNumber = Annotated[Number, AfterValidator(_finite)]
 
 class VariableFile(StrictModel):
     """A variable file in its ``variables:`` form (also what ``neurodsl tune`` writes as best.yaml)."""
+
+    file_kind: ClassVar[str] = "a variable file"
 
     description: Optional[str] = None
     variables: dict[str, FiniteNumber] = Field(description="variable name -> value (a finite number)")
@@ -81,11 +89,16 @@ def load_variables_document(doc: Document) -> dict[str, float]:
                 "a variable file is a mapping of variable names to numbers (or has a 'variables:' mapping)",
             )
         )
+    if not all(_NAME.match(str(k)) for k in data):  # not names: any file (not a word of it quoted)
+        raise SpecError(not_declared(doc.file, VariableFile))
     c = Collector()
     out = {}
     for k, v in data.items():
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
             c.add(doc.source.diag((k,), f"expected a finite number, got {v!r}"))
+            continue
+        if abs(v) > MAX_MAGNITUDE:
+            c.add(doc.source.diag((k,), magnitude_problem(v)))
             continue
         out[str(k)] = float(v)
     c.raise_if_errors()

@@ -29,8 +29,9 @@ from typing import Any, Callable, Optional
 import numpy as np
 
 from ..core.errors import SpecError
-from ..core.outputs import claim, write_atomic
+from ..core.outputs import claim, ensure_dir, write_atomic
 from ..core.progress import Progress
+from ..integrate.results import warn_other_physics
 from ..plots.tuning import plot_tuning
 from .apply import apply_to_spec, best_network
 from .checkpoint import CHECKPOINT, load_checkpoint
@@ -51,7 +52,20 @@ __all__ = [
     "best_network",
     "evaluate_population",
     "CHECKPOINT",
+    "RUN_FILES",
 ]
+
+#: the files a tuning run writes into its folder (a fresh run there removes them first)
+RUN_FILES = (
+    "tune.yaml",
+    CHECKPOINT,
+    "history.json",
+    "history.csv",
+    "best.yaml",
+    "best_terms.json",
+    "failures.jsonl",
+    "fitness.png",
+)
 
 
 @dataclass
@@ -124,18 +138,23 @@ def run_tuning(
     on_generation: Optional[Callable[[int, dict], None]] = None,
     seed: int | None = None,
     start: str | Path | None = None,
+    fresh: bool = False,
 ) -> TuneResult:
-    """Run a tuning spec from scratch into ``out_dir`` (which must not hold a run already);
+    """Run a tuning spec from scratch into ``out_dir`` (which must not hold a run already, unless
+    ``fresh``: then the files of the run there are removed first);
     ``seed``, ``start``: in place of the spec's optimiser seed and start values
     (:func:`~neurodsl.tune.problem.load_tune_spec`)."""
     problem = spec if isinstance(spec, TuneProblem) else load_tune_spec(spec, seed=seed, start=start)
     out = Path(out_dir)
+    if fresh:  # start over: the files of an earlier run here go
+        for name in RUN_FILES:
+            (out / name).unlink(missing_ok=True)
     if (out / CHECKPOINT).exists():
         raise SpecError(
             f"{out}: already holds a tuning run; continue it with 'neurodsl tune --resume {out}' "
             "or choose another --out"
         )
-    out.mkdir(parents=True, exist_ok=True)
+    ensure_dir(out)
     write_atomic(out / "tune.yaml", problem.text.encode())
     opt = make_optimizer(problem)
     G = int(generations or problem.spec.optimizer.generations)
@@ -156,6 +175,7 @@ def resume_tuning(
     """Continue the run in ``out_dir`` from its last finished generation (to ``generations`` in all)."""
     out = Path(out_dir)
     ck = load_checkpoint(out)
+    warn_other_physics(ck.get("versions"), out / CHECKPOINT)  # the generations so far: other physics
     base = Path(ck["spec_base"])
     if not base.is_dir() and isinstance(ck.get("spec_base_rel"), str):  # written in another checkout
         base = (out / ck["spec_base_rel"]).resolve()

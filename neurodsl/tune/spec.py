@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Any, Literal, Optional, Union
+from typing import Any, ClassVar, Literal, Optional, Union
 
 from pydantic import Field, field_validator
 
@@ -38,7 +38,8 @@ from ..analysis.naming import LEGS
 from ..body.task_options import MAX_SUPPORT
 from ..core.errors import did_you_mean
 from ..core.units import ANGLE, DIMENSIONLESS, LENGTH, TIME, VOLTAGE
-from ..core.validation import StrictModel, quantity
+from ..core.validation import StrictModel, quantity, versioned
+from .checkpoint import MAX_GENERATIONS, MAX_POPULATION
 from .optim import OPTIMIZERS
 
 __all__ = [
@@ -58,12 +59,12 @@ __all__ = [
 NETWORK_TASK = "network"
 
 
-Seconds = quantity(TIME, "a time", 1e-3, "s", "0.5 s")
-Speed = quantity(LENGTH / TIME, "a speed", 1e3, "m/s", "0.55 m/s")
-Angle = quantity(ANGLE, "an angle", 1.0, "rad", "20 deg")
-MilliVolt = quantity(VOLTAGE, "a voltage", 1.0, "mV", "1 mV")
-Fraction = quantity(DIMENSIONLESS, "a fraction", 1.0, "", "0.3")
-Meters = quantity(LENGTH, "a length", 1.0, "m", "24 cm")
+Seconds = quantity(TIME, "a time", "s", "0.5 s")
+Speed = quantity(LENGTH / TIME, "a speed", "m/s", "0.55 m/s")
+Angle = quantity(ANGLE, "an angle", "rad", "20 deg")
+MilliVolt = quantity(VOLTAGE, "a voltage", "mV", "1 mV")
+Fraction = quantity(DIMENSIONLESS, "a fraction", "", "0.3")
+Meters = quantity(LENGTH, "a length", "m", "24 cm")
 
 
 class ParamSpec(StrictModel):
@@ -93,8 +94,8 @@ class OptimizerSpec(StrictModel):
     """The optimiser and its settings; ``method`` names one of :data:`neurodsl.tune.optim.OPTIMIZERS`."""
 
     method: str = Field("ga", description="an optimiser of neurodsl.tune.optim.OPTIMIZERS: ga or cmaes")
-    population: int = Field(300, ge=2)
-    generations: int = Field(50, ge=1)
+    population: int = Field(300, ge=2, le=MAX_POPULATION)
+    generations: int = Field(50, ge=1, le=MAX_GENERATIONS)
     seed: int = 0
     elites: int = Field(2, ge=0)
     alpha: float = Field(0.5, ge=0, description="BLX-alpha: children in [lo - a I, hi + a I]")
@@ -358,7 +359,8 @@ ADDITIVE_TERMS = ("locomotion_time", "survival", "distance")
 
 
 class TuneSpec(StrictModel):
-    neurodsl_tune: Optional[Union[int, str]] = Field(None, description="tuning spec version")
+    file_kind: ClassVar[str] = "a tuning spec"
+    neurodsl_tune: versioned(("1",), "tuning spec") = Field(None, description="tuning spec version")
     description: Optional[str] = None
     network: str
     variables: dict[str, float] = Field(default_factory=dict)

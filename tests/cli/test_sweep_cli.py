@@ -152,7 +152,7 @@ def test_a_four_limb_sweep_reports_the_gait(tmp_path):
         (("--method", "rk5"), "--method: unknown method 'rk5'"),
         (("--dt", "0"), "--dt: must be > 0 ms"),
         (("--min-amplitude", "-1"), "--min-amplitude: must be a finite number ≥ 0"),
-        (("--neural-noise", "-1"), "--neural-noise: must be a finite number ≥ 0 mV"),
+        (("--neural-noise", "-1"), "--neural-noise: must be a finite number 0 to 100 mV"),
         (("--values", "1:2:0"), "--values: '1:2:0' asks for 0 values"),
     ],
 )
@@ -184,9 +184,9 @@ def test_info_has_a_pf_column_only_for_a_network_with_a_pf_part():
             env={**os.environ, "COLUMNS": "200"},
         ).stdout
 
-    assert "PF-part params" not in info(DANNER) and "free params" in info(DANNER)
-    assert "PF-part params" in info(ROOT / "networks" / "markin2010_single_joint.yaml")  # PF-F, PF-E
-    assert "PF-part params" in info(ROOT / "networks" / "habu2019_cat.yaml")
+    assert "PF-part" not in info(DANNER) and "free" in info(DANNER)  # the headers, on two lines
+    assert "PF-part" in info(ROOT / "networks" / "markin2010_single_joint.yaml")  # PF-F, PF-E
+    assert "PF-part" in info(ROOT / "networks" / "habu2019_cat.yaml")
 
 
 def test_gait_transitions_and_stretches_of_a_sweep():
