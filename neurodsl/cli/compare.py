@@ -189,20 +189,31 @@ def _study(
 
 
 def _study_page(d: Path, page: Path | None) -> None:
+    """The page's study block from ``d/study.json``, and its status block (where the page has one)
+    from ``d/status.json`` (``compare --study ... --status``)."""
     from ..compare.study import STUDY_FILE, update_page
+    from ..compare.study_status import BEGIN, STATUS_FILE, update_status_block
     from ..core.files import MAX_PAGE_BYTES, read_json_record, read_text_regular
     from ..core.outputs import write_atomic
 
     if page is None:
         raise SpecError("compare --study-page: give --page docs/results/comparison.md")
-    f = d / STUDY_FILE
-    if not f.is_file():
+    if not (d / STUDY_FILE).is_file():
         raise SpecError(f"{d}: no {STUDY_FILE} (run 'neurodsl compare --study FILE --out {d}' first)")
-    record = read_json_record(f, "a study record")
     text = read_text_regular(page, MAX_PAGE_BYTES, "a docs page")
-    try:
-        text = update_page(text, record, str(f))
-    except (ValueError, KeyError, TypeError) as e:
-        raise SpecError(f"{page}: {e}") from None
+    jobs = [(STUDY_FILE, "", lambda t, r, f: update_page(t, r, str(f)))]
+    if BEGIN in text:
+        jobs.append((STATUS_FILE, " --status", lambda t, r, f: update_status_block(t, r)))
+    used = []
+    for name, how, update in jobs:
+        f = d / name
+        if not f.is_file():
+            raise SpecError(f"{d}: no {name} (run 'neurodsl compare --study FILE --out {d}{how}' first)")
+        record = read_json_record(f, "a study record")
+        try:
+            text = update(text, record, f)
+        except (ValueError, KeyError, TypeError) as e:
+            raise SpecError(f"{page}: {e}") from None
+        used.append(str(f))
     write_atomic(page, text)
-    typer.echo(f"updated {page} from {f}")
+    typer.echo(f"updated {page} from {' and '.join(used)}")

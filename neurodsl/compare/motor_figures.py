@@ -72,7 +72,8 @@ def motor_figure(label: str, reps: list[tuple[str, dict]], path: Path) -> Path:
                     ax.plot([a0, a1], [-0.2, -0.2], color="0.35", lw=3, solid_capstyle="butt")
             if m not in target.bursts:
                 ax.text(0.5, -0.2, "no target data", fontsize=6, ha="center", va="center", color="0.5")
-            ax.text(1.01, 0.4, f"{rep['per_muscle'].get(m, 1.0):.2f}", fontsize=6, transform=ax.transAxes)
+            err = rep["per_muscle"].get(m)  # none for a muscle the target has no data of
+            ax.text(1.01, 0.4, "–" if err is None else f"{err:.2f}", fontsize=6, transform=ax.transAxes)
             ax.set_ylim(-0.35, 1.05)
             ax.set_yticks([])
             if j == 0:
@@ -82,10 +83,10 @@ def motor_figure(label: str, reps: list[tuple[str, dict]], path: Path) -> Path:
     for j in range(len(reps)):
         axes[-1, j].set_xlabel("phase of the step cycle (0 = touchdown)", fontsize=8)
     fig.suptitle(
-        f"{label}: motoneuron activity over the averaged cycle (bars: the target's bursts; right: error)",
-        fontsize=9,
+        f"{label}:\nmotoneuron activity over the averaged cycle\n(bars: the target's bursts; right: error)",
+        fontsize=9 if len(reps) > 1 else 7,
     )
-    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
     save_figure(fig, path, dpi=100)
     plt.close(fig)
     return path

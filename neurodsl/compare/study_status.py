@@ -22,7 +22,7 @@ from .motor_figures import motor_figures
 from .study import study_doc, study_markdown
 from .study_spec import Study, load_study
 
-__all__ = ["study_status", "status_markdown", "STATUS_FILE", "progress_text"]
+__all__ = ["study_status", "status_markdown", "STATUS_FILE", "progress_text", "update_status_block"]
 
 STATUS_FILE = "status.json"
 
@@ -56,10 +56,10 @@ def progress_text(stage: dict) -> str:
     return "; ".join(parts)
 
 
-def status_markdown(doc: dict) -> str:
+def status_markdown(doc: dict, level: int = 2) -> str:
     """The study's tuning tables so far, and a table of how far each stage got."""
     lines = [
-        f"## Study '{doc['study']}': the tuning so far (no experiments yet)",
+        f"{'#' * level} Study '{doc['study']}': the tuning so far (no experiments yet)",
         "",
         "| topology | stage | progress |",
         "|---|---|---|",
@@ -67,5 +67,16 @@ def status_markdown(doc: dict) -> str:
     for t in doc["topologies"]:
         for stage in _stages(t):
             lines.append(f"| {t['label']} | {stage['name']} | {progress_text(stage)} |")
-    body = study_markdown(doc, level=3)
+    body = study_markdown(doc, level=level + 1)
     return "\n".join(lines) + "\n\n" + body
+
+
+BEGIN, END = "<!-- study-status: begin (neurodsl compare --study-page) -->", "<!-- study-status: end -->"
+
+
+def update_status_block(text: str, doc: dict) -> str:
+    """``text`` with its status block replaced by the status record's (the page must have the markers)."""
+    a, b = text.find(BEGIN), text.find(END)
+    if a < 0 or b < a:
+        raise ValueError(f"the page has no study status block (a line '{BEGIN}' ... '{END}')")
+    return text[:a] + f"{BEGIN}\n{status_markdown(doc, level=3)}{END}" + text[b + len(END) :]

@@ -2,6 +2,7 @@
 its own tuned values, the record counts what ran, a finished study resumes without running again,
 bad study files are located, and docs/results/comparison.md's block is the committed study's."""
 
+import csv
 import json
 import subprocess
 import sys
@@ -104,3 +105,26 @@ def test_the_comparison_page_block_is_the_committed_study():
         "--page docs/results/comparison.md"
     )
     assert study_markdown(doc, level=3) in page
+
+
+def test_the_comparison_page_status_block_is_the_committed_status():
+    from neurodsl.compare.study_status import BEGIN, status_markdown, update_status_block
+
+    rec = ROOT / "records" / "studies" / "topologies" / "status.json"
+    page = (ROOT / "docs" / "results" / "comparison.md").read_text(encoding="utf-8")
+    assert BEGIN in page
+    doc = json.loads(rec.read_text())
+    assert update_status_block(page, doc) == page, (
+        "regenerate: neurodsl compare --study studies/topologies.yaml --out records/studies/topologies "
+        "--status, then neurodsl compare --study-page records/studies/topologies "
+        "--page docs/results/comparison.md"
+    )
+    assert status_markdown(doc, level=3) in page and doc["status"] is True
+    for t in doc["topologies"]:
+        for stage in t["tuning"].get("stages", []):
+            for p in stage["per_seed"]:  # progress as the committed tuning records say
+                assert 0 <= p["generations"] == len(p["curve"]) <= p["planned_generations"]
+                h = ROOT / p["dir"] / "history.csv"
+                rows = list(csv.DictReader(h.open())) if h.is_file() else []
+                assert len(rows) == p["generations"], h
+                assert sum(int(r["evaluated"]) for r in rows) == p["candidates"], h

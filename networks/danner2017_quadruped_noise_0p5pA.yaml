@@ -3,7 +3,7 @@
 # noise (danner2017_quadruped_model_noise.yaml) and 3 pA (danner2017_quadruped_noisy.yaml);
 # docs/results/danner.md, "With the model's noise".
 neurodsl: 1
-name: danner2017_quadruped_noise_0.5pA
+name: danner2017_quadruped_noise_0p5pA
 include: [danner2017_quadruped.yaml]
 noise:
   "*": {sigma: 0.5 pA, tau: 10 ms}

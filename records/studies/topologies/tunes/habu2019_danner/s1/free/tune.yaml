@@ -1,0 +1,98 @@
+# habu2019_danner.free.yaml with optimizer.seed 1 initial.values ../../records/studies/topologies/tunes/habu2019_danner/s1/supported/best.yaml
+{
+ "neurodsl_tune": 1,
+ "description": "topology study, free: the paper's CPG with Danner 2017's interlimb interneurons",
+ "network": "../../networks/habu2019_danner_cat.yaml",
+ "parameters": {
+  "ks_*": "spec",
+  "leq_*": "spec",
+  "lam_*": "spec",
+  "k1": "spec",
+  "w_Ia": "spec",
+  "w_load": [
+   0.0,
+   0.5
+  ],
+  "w_inab": [
+   0.0,
+   3.0
+  ],
+  "d": [
+   1.6,
+   2.6
+  ],
+  "tau_rg": "spec",
+  "c_rgf": "spec",
+  "c_rge": "spec",
+  "w_rg_in": "spec",
+  "w_in_rg": "spec",
+  "cin_to_rg": [
+   0.0,
+   0.5
+  ],
+  "a_d": [
+   0.0,
+   0.5
+  ],
+  "f_*": [
+   0.0,
+   4.0
+  ],
+  "h_*": [
+   0.0,
+   4.0
+  ],
+  "pf_*": "spec",
+  "c_pf": "spec",
+  "C_td": "spec",
+  "C_lo": "spec"
+ },
+ "initial": {
+  "values": "../../records/studies/topologies/tunes/habu2019_danner/s1/supported/best.yaml"
+ },
+ "optimizer": {
+  "method": "cmaes",
+  "population": 24,
+  "generations": 42,
+  "seed": 1,
+  "sigma0": 0.05
+ },
+ "task": {
+  "name": "flat",
+  "duration": 20.0,
+  "record_every": 10,
+  "fall_height": 0.24,
+  "fall_angle": 0.6108652381980153,
+  "stop_on_fall": true
+ },
+ "evaluation": {
+  "seeds": [
+   0,
+   1
+  ],
+  "posture_noise": 0.02,
+  "neural_noise": 1.0,
+  "aggregate": "mean"
+ },
+ "fitness": {
+  "locomotion_time": {
+   "weight": 1.0,
+   "min_speed": 0.05,
+   "window": 0.5,
+   "settle": 0.5,
+   "mode": "longest"
+  },
+  "survival": {
+   "weight": 1.0
+  },
+  "distance": {
+   "weight": 3.0
+  },
+  "gates": {
+   "speed": {
+    "target": 0.45000000000000007,
+    "power": 1.0
+   }
+  }
+ }
+}
