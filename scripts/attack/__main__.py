@@ -64,7 +64,10 @@ def main() -> None:
     s = run_all(cases, a.root, a.out, a.only)
     repo = Path(__file__).resolve().parents[2]  # the code attacked, relative to this checkout
     s["neurodsl"] = os.path.relpath(Path(sys.modules["neurodsl"].__file__).parent, repo)
-    a.out.write_text(json.dumps(s, indent=1))
+    # paths under the scratch root written relative to it: the record names no machine's folders
+    a.out.write_text(
+        json.dumps(s, indent=1).replace(str(a.root.resolve()) + "/", "").replace(str(a.root.resolve()), ".")
+    )
     print(json.dumps({"cases": s["cases"], "findings": s["findings"]}, indent=1))
 
 

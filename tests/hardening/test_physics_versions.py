@@ -42,8 +42,10 @@ def test_the_docs_generators_warn_about_a_record_of_other_physics(tmp_path, caps
     study = tmp_path / "study"
     study.mkdir()
     (study / "study.json").write_text(json.dumps(_older(json.loads((STUDY / "study.json").read_text()))))
-    page = tmp_path / "comparison.md"
-    shutil.copy(ROOT / "docs" / "results" / "comparison.md", page)
+    from neurodsl.compare.study import BEGIN, END
+
+    page = tmp_path / "comparison.md"  # a page with the study's block only
+    page.write_text(f"# a page\n\n{BEGIN}\n{END}\n")
     main(["compare", "--study-page", str(study), "--page", str(page)])
     err = capsys.readouterr().err
     assert f"warning: {study / 'study.json'} was made with mujoco 3.0.0" in err, err
