@@ -189,8 +189,8 @@ def _study(
 
 
 def _study_page(d: Path, page: Path | None) -> None:
-    """The page's study block from ``d/study.json``, and its status block (where the page has one)
-    from ``d/status.json`` (``compare --study ... --status``)."""
+    """The page's study block from ``d/study.json``, and its status block (where the page has one and
+    ``d`` has ``status.json``, from ``compare --study ... --status``)."""
     from ..compare.study import STUDY_FILE, update_page
     from ..compare.study_status import BEGIN, STATUS_FILE, update_status_block
     from ..core.files import MAX_PAGE_BYTES, read_json_record, read_text_regular
@@ -202,7 +202,7 @@ def _study_page(d: Path, page: Path | None) -> None:
         raise SpecError(f"{d}: no {STUDY_FILE} (run 'neurodsl compare --study FILE --out {d}' first)")
     text = read_text_regular(page, MAX_PAGE_BYTES, "a docs page")
     jobs = [(STUDY_FILE, "", lambda t, r, f: update_page(t, r, str(f)))]
-    if BEGIN in text:
+    if BEGIN in text and (d / STATUS_FILE).is_file():  # a running study's status, where it has one
         jobs.append((STATUS_FILE, " --status", lambda t, r, f: update_status_block(t, r)))
     used = []
     for name, how, update in jobs:
