@@ -35,7 +35,7 @@ def study_status(study: Study | str | Path, out: str | Path, figures: bool = Tru
     doc["status"] = True
     if figures:
         doc["figures"] = [p.name for p in motor_figures(st, out)]
-    write_atomic(out / STATUS_FILE, json.dumps(doc, indent=1, default=float))
+    write_atomic(out / STATUS_FILE, json.dumps(doc, separators=(",", ":"), default=float) + "\n")
     write_atomic(out / "status.md", status_markdown(doc))
     return doc
 
