@@ -75,6 +75,7 @@ def test_an_unknown_version_is_a_located_error_naming_what_is_read(tmp_path, kin
     assert f"{p}:{line}:" in out and f"{key}: unknown {what} version" in out and "reads version 1" in out, out
 
 
+@pytest.mark.slow  # validates every shipped file (21 s); each kind's version rule is held above
 def test_the_shipped_files_all_declare_a_version_this_release_reads(capsys):
     files = [p for d in ("networks", "tunes", "protocols", "studies") for p in (ROOT / d).rglob("*.yaml")]
     files = [p for p in files if any(ln.startswith("neurodsl") for ln in p.read_text().splitlines())]
